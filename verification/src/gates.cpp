@@ -1,11 +1,12 @@
-#include <shockbench/verification/convergence_fit.hpp>
-#include <shockbench/verification/embedded_files.hpp>
-#include <shockbench/verification/gates.hpp>
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+
+#include <yaml-cpp/yaml.h>
+
+#include <shockbench/verification/convergence_fit.hpp>
+#include <shockbench/verification/embedded_files.hpp>
+#include <shockbench/verification/gates.hpp>
 
 namespace shockbench::verification {
 namespace {
@@ -27,8 +28,8 @@ const ErrorRow& find_row(const RunOutcome& run, const Gate& g) {
   for (const auto& r : run.errors) {
     if (r.field == g.field && r.weighting == g.weighting && r.profile == g.profile) return r;
   }
-  throw ParameterError("gate " + g.id + ": run " + run.folder.string() + " has no row for " +
-                       g.field + " " + g.weighting + " " + g.profile);
+  throw ParameterError("gate " + g.id + ": run " + run.folder.string() + " has no row for "
+                       + g.field + " " + g.weighting + " " + g.profile);
 }
 
 double norm_of(const ErrorRow& r, const std::string& norm) {
@@ -50,7 +51,8 @@ std::vector<Gate> parse_gates(const std::string& text, const std::string& source
   std::vector<Gate> gates;
   for (const auto& node : root) {
     Gate g;
-    const std::string where = source + ": gate " + (node["id"] ? node["id"].as<std::string>() : "?");
+    const std::string where =
+        source + ": gate " + (node["id"] ? node["id"].as<std::string>() : "?");
     auto need = [&](const char* key) {
       if (!node[key]) throw ParameterError(where + ": key '" + std::string(key) + "' is missing");
       return node[key];
@@ -79,12 +81,21 @@ std::vector<Gate> parse_gates(const std::string& text, const std::string& source
       if (node["max"]) g.bound = "max", g.threshold = node["max"].as<double>();
       if (node["min"]) g.bound = "min", g.threshold = node["min"].as<double>();
       g.reason = need("reason").as<std::string>();
+      if (node["label"]) {
+        const std::string label = node["label"].as<std::string>();
+        if (label != "slow" && label != "accuracy") {
+          throw ParameterError(where + ": label '" + label
+                               + "' is unknown (allowed: accuracy, slow)");
+        }
+        g.slow = label == "slow";
+      }
     } catch (const YAML::Exception& e) {
       throw ParameterError(where + ": " + e.what());
     }
     if (std::find(kQuantities.begin(), kQuantities.end(), g.quantity) == kQuantities.end()) {
-      throw ParameterError(where + ": quantity '" + g.quantity +
-                           "' is unknown (allowed: norm, order, metric, conservation, norm_ratio)");
+      throw ParameterError(
+          where + ": quantity '" + g.quantity
+          + "' is unknown (allowed: norm, order, metric, conservation, norm_ratio)");
     }
     if (g.bound.empty()) throw ParameterError(where + ": needs a bound, 'max' or 'min'");
     if (g.resolutions.empty()) throw ParameterError(where + ": needs 'resolution' or 'ladder'");
@@ -152,11 +163,11 @@ GateResult evaluate_gate(const Gate& g, const RunProvider& run) {
   }
   result.pass = g.bound == "max" ? result.value <= g.threshold : result.value >= g.threshold;
   char line[512];
-  std::snprintf(line, sizeof line, "%s: %s %dD variant %s resolution %s: %s = %.6g, bound %s %.6g: %s",
-                g.id.c_str(), g.case_name.c_str(), g.dim, g.variant.c_str(),
-                describe_resolutions(g.resolutions).c_str(), what.c_str(),
-                result.value, g.bound == "max" ? "<=" : ">=", g.threshold,
-                result.pass ? "PASS" : "FAIL");
+  std::snprintf(line, sizeof line,
+                "%s: %s %dD variant %s resolution %s: %s = %.6g, bound %s %.6g: %s", g.id.c_str(),
+                g.case_name.c_str(), g.dim, g.variant.c_str(),
+                describe_resolutions(g.resolutions).c_str(), what.c_str(), result.value,
+                g.bound == "max" ? "<=" : ">=", g.threshold, result.pass ? "PASS" : "FAIL");
   result.message = line;
   return result;
 }

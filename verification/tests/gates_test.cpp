@@ -1,8 +1,8 @@
-#include <shockbench/verification/gates.hpp>
+#include <cmath>
 
 #include <gtest/gtest.h>
 
-#include <cmath>
+#include <shockbench/verification/gates.hpp>
 
 namespace shockbench::verification {
 namespace {
@@ -86,6 +86,21 @@ TEST(Gates, MalformedGatesNameTheGateAndTheProblem) {
                            "  reason: r\n",
                            "gates.yaml"),
                ParameterError);
+}
+
+TEST(Gates, ALabelPutsAGateInTheSlowSetAndAnUnknownLabelIsRefused) {
+  const std::string base =
+      "- id: g4\n  case: sod\n  dim: 1\n  resolution: 1\n  quantity: norm\n"
+      "  max: 1\n  reason: r\n";
+  EXPECT_FALSE(parse_gates(base, "gates.yaml").front().slow);
+  EXPECT_TRUE(parse_gates(base + "  label: slow\n", "gates.yaml").front().slow);
+  EXPECT_FALSE(parse_gates(base + "  label: accuracy\n", "gates.yaml").front().slow);
+  try {
+    parse_gates(base + "  label: nightly\n", "gates.yaml");
+    ADD_FAILURE() << "an unknown label was accepted";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("label 'nightly'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Gates, EveryEmbeddedGateHasAReasonAndABound) {

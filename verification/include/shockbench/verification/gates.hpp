@@ -13,11 +13,11 @@
 // and a bound, `max` or `min`, with a one-line reason (the value measured when it was set and
 // the margin).
 
-#include <shockbench/verification/case_run.hpp>
-
 #include <functional>
 #include <string>
 #include <vector>
+
+#include <shockbench/verification/case_run.hpp>
 
 namespace shockbench::verification {
 
@@ -36,6 +36,9 @@ struct Gate {
   double threshold = 0.0;
   std::string reason;
   std::vector<std::string> overrides;  // --set assignments for its runs
+  // `label: slow`: the gate's runs take minutes, so its ctest test carries the slow label
+  // (not run by CI) instead of accuracy.
+  bool slow = false;
 };
 
 struct GateResult {
