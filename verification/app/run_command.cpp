@@ -1,6 +1,7 @@
 // `shockbench run CASE`: one case at one resolution with one variant, judged against its exact
 // solution; writes the run folder (docs/output-files.md) and prints a one-screen summary.
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -30,20 +31,21 @@ void add_run_command(CLI::App& app) {
       "conservation, run.json)\nand prints the error norms and conservation errors.");
   cmd->add_option("case", o->case_name, "Case name (see --list)");
   cmd->add_option("--dim", o->dim, "Dimension, 1-3 (default: the case's first)");
-  cmd->add_option("--resolution", o->resolution,
-                  "Particles per unit length on the densest lattice (default: the case's)");
+  auto* resolution_option =
+      cmd->add_option("--resolution", o->resolution,
+                      "Particles per unit length on the densest lattice (default: the case's)");
   cmd->add_option("--variant", o->variant, "Method variant (see --list)")->capture_default_str();
   cmd->add_option("--set", o->set,
                   "Override a case or scheme key: Section:key=value (repeatable), e.g. "
                   "--set Scheme:cfl=0.2 --set Case:end_time=0.1");
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->add_option("--cases", o->cases, "Folder of case files to use instead of the built-in ones");
-  cmd->add_option("--threads", o->threads, "OpenMP threads (default: all)");
+  auto* threads_option = cmd->add_option("--threads", o->threads, "OpenMP threads (default: all)");
   cmd->add_flag("--quiet", o->quiet, "No progress line");
   cmd->add_flag("--no-snapshots", o->no_snapshots,
                 "Write only the final snapshot (with the exact solution)");
   cmd->add_flag("--list", o->list, "List the cases and variants, then exit");
-  cmd->callback([o] {
+  cmd->callback([o, resolution_option, threads_option] {
     try {
       const sv::CaseLibrary library = o->cases.empty() ? sv::CaseLibrary::embedded()
                                                        : sv::CaseLibrary::from_directory(o->cases);
@@ -59,10 +61,15 @@ void add_run_command(CLI::App& app) {
       }
       if (o->case_name.empty()) throw sv::ParameterError("CASE is required (see --list)");
       if (o->dim < 0 || o->dim > 3) throw sv::ParameterError("--dim: must be 1, 2 or 3");
-      if (o->resolution < 0) {
-        throw sv::ParameterError("--resolution: " + std::to_string(o->resolution) + " must be > 0");
+      // Given options are checked as given: 0 is not "the default" when a person typed it.
+      if (resolution_option->count() > 0 && !(o->resolution > 0 && std::isfinite(o->resolution))) {
+        throw sv::ParameterError("--resolution: " + resolution_option->as<std::string>()
+                                 + " is out of range: must be a number > 0");
       }
-      if (o->threads < 0) throw sv::ParameterError("--threads: must be >= 1");
+      if (threads_option->count() > 0 && o->threads < 1) {
+        throw sv::ParameterError("--threads: " + std::to_string(o->threads)
+                                 + " is out of range: must be >= 1");
+      }
       sv::CaseRequest request{o->case_name, o->dim, o->resolution, o->variant, o->set};
       sv::RunOptions options;
       options.out_root = o->out;

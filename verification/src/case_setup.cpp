@@ -154,6 +154,20 @@ int resolve_dimension(const CaseLibrary& library, const CaseRequest& request) {
   return request.dim;
 }
 
+// end_time_2d, snapshots_3d; ladder_1d, quick_2d: the keys a case may give per dimension.
+static bool is_per_dimension_key(const std::string& section, const std::string& key) {
+  const auto bases = section == "Case" ? std::vector<std::string>{"end_time", "snapshots"}
+                                       : std::vector<std::string>{"ladder", "quick"};
+  for (const auto& base : bases) {
+    if (key.size() == base.size() + 3 && key.compare(0, base.size(), base) == 0
+        && key[base.size()] == '_' && key[base.size() + 1] >= '1' && key[base.size() + 1] <= '3'
+        && key[base.size() + 2] == 'd') {
+      return true;
+    }
+  }
+  return false;
+}
+
 std::vector<double> resolution_ladder(const CaseLibrary& library, const std::string& case_name,
                                       int dim, const std::string& kind) {
   ParameterSet p = library.case_parameters(case_name);
@@ -178,9 +192,14 @@ PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& re
   case_dims(p);
   s.end_time = per_dim_number(p, "Case", "end_time", Dim, Range::positive());
   s.snapshots = int(p.integer("Case", "snapshots", Range::closed(1, 10000), 1));
-  // Every per-dimension key of the case is allowed, whichever dimension runs.
-  for (const auto& key : p.keys("Case")) p.allow("Case", key);
-  for (const auto& key : p.keys("Resolution")) p.allow("Resolution", key);
+  // The per-dimension forms of a key (end_time_2d, ladder_3d, ...) are allowed whichever
+  // dimension runs; any other key still has to be read to be allowed, so a misspelt key fails.
+  for (const char* section : {"Case", "Resolution"}) {
+    for (const auto& key : p.keys(section)) {
+      if (is_per_dimension_key(section, key)) p.allow(section, key);
+    }
+  }
+  p.allow("Resolution", "default");
   p.allow("Variant", "description");
   s.resolution = request.resolution > 0 ? request.resolution
                                         : p.number("Resolution", "default", Range::positive());
