@@ -72,7 +72,7 @@
   quantity: conservation
   metric: energy
   max: 1.0e-3
-  reason: "global time steps: energy to the integrator's error; measured ~2e-6"
+  reason: "global time steps: energy to the integrator's error; measured 4.3e-6"
 
 - id: sod-1d-mass
   case: sod
@@ -82,3 +82,92 @@
   metric: mass
   max: 0.0
   reason: "particle masses never change: mass is exact"
+
+- id: sod-3d-binned-density-L1-vs-1d
+  case: sod
+  dim: 3
+  resolution: 64
+  quantity: norm_ratio
+  field: rho
+  norm: L1
+  weighting: bin
+  profile: binned-x
+  ratio_dim: 1
+  ratio_resolution: 64
+  max: 2.0
+  reason: "a 3D tube on the 2:1 lattice is as good as 1D to within 2x; measured 2.913e-2 / 2.954e-2 = 0.986"
+
+- id: sedov-2d-shock-radius-128
+  case: sedov
+  dim: 2
+  resolution: 128
+  quantity: metric
+  metric: shock_radius_error
+  absolute: true
+  max: 0.02
+  reason: "peak of the binned radial density within 2% of the exact radius; measured -1.52%, margin 0.48%"
+
+- id: sedov-2d-momentum-128
+  case: sedov
+  dim: 2
+  resolution: 128
+  quantity: conservation
+  metric: momentum
+  max: 1.0e-12
+  reason: "periodic box, pairwise-antisymmetric forces: round-off; measured 4.6e-18"
+
+- id: sedov-2d-energy-128
+  case: sedov
+  dim: 2
+  resolution: 128
+  quantity: conservation
+  metric: energy
+  max: 1.0e-3
+  reason: "global time steps: the integrator's error; measured 2.87e-4, margin 3.5x"
+
+- id: sedov-2d-mass-128
+  case: sedov
+  dim: 2
+  resolution: 128
+  quantity: conservation
+  metric: mass
+  max: 0.0
+  reason: "particles keep their masses: exact"
+
+- id: sedov-3d-shock-radius-32
+  case: sedov
+  dim: 3
+  resolution: 32
+  quantity: metric
+  metric: shock_radius_error
+  absolute: true
+  max: 0.02
+  reason: "peak of the binned radial density within 2% of the exact radius; measured +0.32%, margin 1.7%"
+
+- id: sedov-3d-energy-32
+  case: sedov
+  dim: 3
+  resolution: 32
+  quantity: conservation
+  metric: energy
+  max: 1.0e-3
+  reason: "global time steps: the integrator's error; measured 4.62e-4, margin 2.2x"
+
+- id: sedov-3d-momentum-32
+  case: sedov
+  dim: 3
+  resolution: 32
+  quantity: conservation
+  metric: momentum
+  max: 1.0e-12
+  reason: "periodic box: round-off; measured 2.4e-18"
+
+- id: noh-2d-post-shock-density-100
+  case: noh
+  dim: 2
+  resolution: 100
+  quantity: metric
+  metric: post_shock_density_error
+  absolute: true
+  max: 0.05
+  reason: "mean density between 3h and the shock within 5% of 16 (Noh 1987); measured -3.97%, margin 1.0%"

@@ -26,5 +26,5 @@ Metrics:
   profile: r
   bins: 100
   r_window: [0.0, 0.45]
-  origin_window_h: 0
+  origin_window_h: 2     # e = p/((gamma-1) rho) is infinite at the centre: norms leave out r < 2h
   jump_window_h: 0

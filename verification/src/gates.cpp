@@ -142,7 +142,9 @@ GateResult evaluate_gate(const Gate& g, const RunProvider& run) {
         const RunOutcome other = run(request(g.ratio_resolution, g.ratio_dim));
         if (!other.ok) throw std::runtime_error("gate " + g.id + ": run failed: " + other.error);
         Gate og = g;
+        // The other run (1D) has no binned profile: its particle norm is the comparison.
         og.profile = "particles";
+        if (og.weighting == "bin") og.weighting = "particle";
         result.value /= norm_of(find_row(other, og), g.norm);
         what += " / the same norm of the " + std::to_string(g.ratio_dim) + "D run";
       }

@@ -23,6 +23,11 @@ inline std::vector<Gate> gates_labelled(bool slow) {
   return out;
 }
 
+// ctest shows a test's parameter: the gate's id, not its bytes.
+inline void PrintTo(const Gate& gate, std::ostream* os) {
+  *os << gate.id;
+}
+
 class AccuracyGate : public ::testing::TestWithParam<Gate> {};
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(AccuracyGate);
 

@@ -1,0 +1,167 @@
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include <shockbench/verification/case_run.hpp>
+#include <shockbench/verification/parameter_set.hpp>
+#include <shockbench/verification/suite_plan.hpp>
+
+namespace shockbench::verification {
+namespace {
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+std::string short_hash(const std::vector<std::string>& items) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
+  for (const auto& s : items) {
+    for (char c : s + "|") {
+      h ^= static_cast<unsigned char>(c);
+      h *= 1099511628211ull;
+    }
+  }
+  char b[9];
+  std::snprintf(b, sizeof b, "%08llx", static_cast<unsigned long long>(h & 0xffffffffull));
+  return b;
+}
+
+std::vector<int> case_dimensions(const CaseLibrary& library, const std::string& name) {
+  ParameterSet p = library.case_parameters(name);
+  std::vector<int> dims;
+  for (double d : p.numbers("Case", "dims", Range::closed(1, 3))) dims.push_back(int(d));
+  return dims;
+}
+
+// "sod" or "sod:3" (also "sod:3d") -> the case and its dimensions.
+std::pair<std::string, std::vector<int>> parse_case_item(const CaseLibrary& library,
+                                                         const std::string& item) {
+  const auto colon = item.find(':');
+  const std::string name = item.substr(0, colon);
+  library.case_parameters(name);  // throws naming the known cases
+  const std::vector<int> dims = case_dimensions(library, name);
+  if (colon == std::string::npos) return {name, dims};
+  std::string d = item.substr(colon + 1);
+  if (!d.empty() && (d.back() == 'd' || d.back() == 'D')) d.pop_back();
+  const int dim = (d.size() == 1 && d[0] >= '1' && d[0] <= '3') ? d[0] - '0' : 0;
+  if (std::find(dims.begin(), dims.end(), dim) == dims.end()) {
+    std::string allowed;
+    for (int k : dims) allowed += (allowed.empty() ? "" : ", ") + std::to_string(k);
+    throw ParameterError("--cases: '" + item + "': case " + name + " runs in " + allowed
+                         + " dimensions");
+  }
+  return {name, {dim}};
+}
+
+}  // namespace
+
+SuiteKind parse_suite_kind(const std::string& text) {
+  if (text == "quick") return SuiteKind::quick;
+  if (text == "full") return SuiteKind::full;
+  throw ParameterError("--suite: '" + text + "' is unknown (allowed: quick, full)");
+}
+
+const char* to_string(SuiteKind kind) {
+  return kind == SuiteKind::quick ? "quick" : "full";
+}
+
+std::string suite_folder_name(const CaseRequest& request) {
+  std::string name =
+      run_folder_name(request.case_name, request.dim, request.variant, request.resolution);
+  if (!request.overrides.empty()) name += "-set" + short_hash(request.overrides);
+  return name;
+}
+
+SuitePlan plan_suite(const CaseLibrary& library, const SuiteSelection& selection,
+                     const std::vector<Gate>& all_gates) {
+  // Cases and dimensions, in the order given (or the library's).
+  std::vector<std::pair<std::string, std::vector<int>>> cases;
+  if (selection.cases.empty()) {
+    for (const auto& name : library.case_names()) {
+      cases.emplace_back(name, case_dimensions(library, name));
+    }
+  } else {
+    for (const auto& item : selection.cases) cases.push_back(parse_case_item(library, item));
+  }
+  std::vector<std::string> variants = selection.variants;
+  if (variants.empty()) {
+    variants = selection.kind == SuiteKind::quick ? std::vector<std::string>{"standard"}
+                                                  : library.variant_names();
+  }
+  const auto known = library.variant_names();
+  for (const auto& v : variants) {
+    if (std::find(known.begin(), known.end(), v) == known.end()) {
+      throw ParameterError("--variants: variant '" + v + "' is unknown (allowed: " + join(known)
+                           + ")");
+    }
+  }
+
+  SuitePlan plan;
+  std::set<std::string> seen;
+  auto add = [&](CaseRequest r, bool on_ladder) {
+    r.dim = resolve_dimension(library, r);
+    const std::string folder = suite_folder_name(r);
+    if (seen.insert(folder).second) {
+      plan.runs.push_back({r, folder, on_ladder});
+    } else if (on_ladder) {
+      for (auto& run : plan.runs) {
+        if (run.folder == folder) run.on_ladder = true;
+      }
+    }
+  };
+  const std::string ladder_kind = selection.kind == SuiteKind::quick ? "quick" : "ladder";
+  for (const auto& [name, dims] : cases) {
+    for (int dim : dims) {
+      const auto ladder = resolution_ladder(library, name, dim, ladder_kind);
+      for (const auto& variant : variants) {
+        for (double resolution : ladder) add({name, dim, resolution, variant, {}}, true);
+      }
+    }
+  }
+
+  // The gates of the selection, and their runs.
+  auto selected = [&](const std::string& name, int dim, const std::string& variant) {
+    if (std::find(variants.begin(), variants.end(), variant) == variants.end()) return false;
+    for (const auto& [c, dims] : cases) {
+      if (c == name && std::find(dims.begin(), dims.end(), dim) != dims.end()) return true;
+    }
+    return false;
+  };
+  for (const Gate& g : all_gates) {
+    if (g.slow && selection.kind == SuiteKind::quick) continue;
+    if (!selected(g.case_name, g.dim, g.variant)) continue;
+    plan.gates.push_back(g);
+    for (double r : g.resolutions) add({g.case_name, g.dim, r, g.variant, g.overrides}, false);
+    if (g.quantity == "norm_ratio") {
+      add({g.case_name, g.ratio_dim, g.ratio_resolution, g.variant, g.overrides}, false);
+    }
+  }
+  // Coarse to fine within each case, dimension and variant; cases keep their order.
+  std::map<std::string, std::size_t> group_order;
+  for (const auto& run : plan.runs) {
+    const std::string key =
+        run.request.case_name + "/" + std::to_string(run.request.dim) + "/" + run.request.variant;
+    group_order.emplace(key, group_order.size());
+  }
+  std::stable_sort(plan.runs.begin(), plan.runs.end(), [&](const SuiteRun& a, const SuiteRun& b) {
+    auto key = [](const SuiteRun& r) {
+      return r.request.case_name + "/" + std::to_string(r.request.dim) + "/" + r.request.variant;
+    };
+    const auto ga = group_order.at(key(a)), gb = group_order.at(key(b));
+    if (ga != gb) return ga < gb;
+    return a.request.resolution < b.request.resolution;
+  });
+  return plan;
+}
+
+std::string configuration_hash(const CaseLibrary& library, const CaseRequest& request) {
+  const int dim = resolve_dimension(library, request);
+  if (dim == 1) return prepare_case<1>(library, request).parameters.hash();
+  if (dim == 2) return prepare_case<2>(library, request).parameters.hash();
+  return prepare_case<3>(library, request).parameters.hash();
+}
+
+}  // namespace shockbench::verification
