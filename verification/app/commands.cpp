@@ -17,7 +17,9 @@ int exit_status() {
 
 void add_all_commands(CLI::App& app) {
   add_reference_command(app);
+  add_verify_command(app);
   add_run_command(app);
+  add_compare_command(app);
   add_perf_command(app);
 }
 

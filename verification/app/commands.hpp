@@ -17,5 +17,7 @@ int exit_status();
 void add_reference_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_perf_command(CLI::App& app);
+void add_verify_command(CLI::App& app);   // suite_command.cpp
+void add_compare_command(CLI::App& app);  // suite_command.cpp
 
 }  // namespace shockbench::app

@@ -101,8 +101,10 @@ SuitePlan plan_suite(const CaseLibrary& library, const SuiteSelection& selection
 
   SuitePlan plan;
   std::set<std::string> seen;
+  // A gate's run without overrides is one more rung of its case's ladder.
   auto add = [&](CaseRequest r, bool on_ladder) {
     r.dim = resolve_dimension(library, r);
+    on_ladder = on_ladder || r.overrides.empty();
     const std::string folder = suite_folder_name(r);
     if (seen.insert(folder).second) {
       plan.runs.push_back({r, folder, on_ladder});
@@ -146,22 +148,44 @@ SuitePlan plan_suite(const CaseLibrary& library, const SuiteSelection& selection
         run.request.case_name + "/" + std::to_string(run.request.dim) + "/" + run.request.variant;
     group_order.emplace(key, group_order.size());
   }
-  std::stable_sort(plan.runs.begin(), plan.runs.end(), [&](const SuiteRun& a, const SuiteRun& b) {
-    auto key = [](const SuiteRun& r) {
-      return r.request.case_name + "/" + std::to_string(r.request.dim) + "/" + r.request.variant;
-    };
-    const auto ga = group_order.at(key(a)), gb = group_order.at(key(b));
-    if (ga != gb) return ga < gb;
-    return a.request.resolution < b.request.resolution;
-  });
+  std::stable_sort(plan.runs.begin(), plan.runs.end(),
+                   [&](const PlannedRun& a, const PlannedRun& b) {
+                     auto key = [](const PlannedRun& r) {
+                       return r.request.case_name + "/" + std::to_string(r.request.dim) + "/"
+                              + r.request.variant;
+                     };
+                     const auto ga = group_order.at(key(a)), gb = group_order.at(key(b));
+                     if (ga != gb) return ga < gb;
+                     return a.request.resolution < b.request.resolution;
+                   });
   return plan;
 }
 
-std::string configuration_hash(const CaseLibrary& library, const CaseRequest& request) {
+namespace {
+template <int Dim>
+RunPreview preview_in(const CaseLibrary& library, const CaseRequest& request) {
+  const PreparedCase<Dim> prepared = prepare_case<Dim>(library, request);
+  return {prepared.parameters.hash(), prepared.initial.particles.size(),
+          prepared.settings.end_time};
+}
+}  // namespace
+
+RunPreview preview_run(const CaseLibrary& library, const CaseRequest& request) {
   const int dim = resolve_dimension(library, request);
-  if (dim == 1) return prepare_case<1>(library, request).parameters.hash();
-  if (dim == 2) return prepare_case<2>(library, request).parameters.hash();
-  return prepare_case<3>(library, request).parameters.hash();
+  if (dim == 1) return preview_in<1>(library, request);
+  if (dim == 2) return preview_in<2>(library, request);
+  return preview_in<3>(library, request);
+}
+
+std::string configuration_hash(const CaseLibrary& library, const CaseRequest& request) {
+  return preview_run(library, request).configuration_hash;
+}
+
+void estimate_costs(const CaseLibrary& library, SuitePlan& plan) {
+  for (auto& run : plan.runs) {
+    const RunPreview p = preview_run(library, run.request);
+    run.cost = double(p.particles) * run.request.resolution * p.end_time;
+  }
 }
 
 }  // namespace shockbench::verification

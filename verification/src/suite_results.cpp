@@ -17,6 +17,7 @@ std::string fmt(const char* format, double v) {
 }
 
 std::string resolutions_text(const std::vector<double>& rs) {
+  if (rs.size() > 2) return fmt("%g", rs.front()) + "-" + fmt("%g", rs.back());
   std::string out;
   for (double r : rs) {
     if (!out.empty()) out += ',';
@@ -42,9 +43,9 @@ std::string quantity_field(const Gate& g) {
 
 std::string quantity_norm(const Gate& g) {
   if (g.quantity == "order") return "order(" + g.norm + ")";
-  if (g.quantity == "norm_ratio") return g.norm + " ratio " + std::to_string(g.ratio_dim) + "D";
+  if (g.quantity == "norm_ratio") return g.norm + "/" + std::to_string(g.ratio_dim) + "D";
   if (g.quantity == "metric") return g.absolute ? "|metric|" : "metric";
-  if (g.quantity == "conservation") return "rel. error";
+  if (g.quantity == "conservation") return "rel.err";
   return g.norm;
 }
 
@@ -63,7 +64,9 @@ std::vector<SuiteGate> judge_gates(const SuitePlan& plan, const std::vector<RunO
       CaseRequest resolved = r;
       const RunOutcome* o = find_outcome(plan, outcomes, resolved);
       if (!o) throw std::runtime_error("the suite has no run " + suite_folder_name(resolved));
-      if (sg.mask.empty() && o->ok) {
+      const bool uses_norm =
+          g.quantity == "norm" || g.quantity == "order" || g.quantity == "norm_ratio";
+      if (uses_norm && sg.mask.empty() && o->ok) {
         for (const auto& row : o->errors) {
           if (row.field == g.field && row.weighting == g.weighting && row.profile == g.profile) {
             sg.mask = row.mask;
@@ -236,8 +239,9 @@ std::string gate_table(const std::vector<SuiteGate>& gates, const SuitePlan& pla
   });
   std::string out;
   char line[512];
-  std::snprintf(line, sizeof line, "%-7s %-16s %-3s %-16s %-12s %-26s %-14s %12s %16s\n", "result",
-                "case", "dim", "variant", "resolution", "field", "norm", "value", "bound");
+  std::snprintf(line, sizeof line, "%-6s %-15s %-3s %-15s %-10s %-26s %-9s %-9s %11s %12s\n",
+                "result", "case", "dim", "variant", "resolution", "field", "norm", "weighting",
+                "value", "bound");
   out += line;
   std::size_t passed = 0;
   for (const SuiteGate* sg : rows) {
@@ -246,10 +250,13 @@ std::string gate_table(const std::vector<SuiteGate>& gates, const SuitePlan& pla
     const std::string value = sg->error.empty() ? fmt("%.4g", sg->result.value) : "not judged";
     const std::string bound =
         std::string(g.bound == "max" ? "<= " : ">= ") + fmt("%.4g", g.threshold);
-    std::snprintf(line, sizeof line, "%-7s %-16s %-3d %-16s %-12s %-26s %-14s %12s %16s\n",
+    const bool uses_norm =
+        g.quantity == "norm" || g.quantity == "order" || g.quantity == "norm_ratio";
+    std::snprintf(line, sizeof line, "%-6s %-15s %-3d %-15s %-10s %-26s %-9s %-9s %11s %12s\n",
                   sg->result.pass ? "PASS" : "FAIL", g.case_name.c_str(), g.dim, g.variant.c_str(),
                   resolutions_text(g.resolutions).c_str(), quantity_field(g).c_str(),
-                  quantity_norm(g).c_str(), value.c_str(), bound.c_str());
+                  quantity_norm(g).c_str(), uses_norm ? g.weighting.c_str() : "-", value.c_str(),
+                  bound.c_str());
     out += line;
     if (!sg->result.pass) {
       out += "        " + (sg->error.empty() ? sg->result.message : sg->error) + "\n";

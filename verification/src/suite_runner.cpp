@@ -22,9 +22,9 @@ std::string format_number(double v) {
   return b;
 }
 
-// Work of a run, for the time estimate: particles x steps ~ resolution^dim x resolution.
-double run_cost(const SuiteRun& r) {
-  return std::pow(r.request.resolution, r.request.dim + 1);
+// Work of a run, for the time estimate: the plan's estimate, else resolution^(dim + 1).
+double run_cost(const PlannedRun& r) {
+  return r.cost > 0 ? r.cost : std::pow(r.request.resolution, r.request.dim + 1);
 }
 
 bool reusable(const fs::path& folder, const std::string& hash) {
@@ -40,7 +40,7 @@ bool reusable(const fs::path& folder, const std::string& hash) {
 }
 
 // The run.json of a run whose process died before writing its own.
-void write_crash_record(const fs::path& folder, const SuiteRun& r, int status) {
+void write_crash_record(const fs::path& folder, const PlannedRun& r, int status) {
   fs::create_directories(folder);
   std::string why = status >= 128
                         ? "the run process was killed by signal " + std::to_string(status - 128)
@@ -58,7 +58,7 @@ void write_crash_record(const fs::path& folder, const SuiteRun& r, int status) {
   write_file_atomically(folder / "run.json", run.dump(1) + "\n");
 }
 
-RunOutcome execute(const SuiteRun& r, const SuiteRunOptions& o, int threads) {
+RunOutcome execute(const PlannedRun& r, const SuiteRunOptions& o, int threads) {
   const fs::path runs = o.out / "runs";
   const fs::path partial = runs / ".partial" / r.folder;
   const fs::path final_folder = runs / r.folder;
@@ -143,7 +143,7 @@ std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& p
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t i = next++; i < n; i = next++) {
-      const SuiteRun& r = plan.runs[i];
+      const PlannedRun& r = plan.runs[i];
       const fs::path folder = options.out / "runs" / r.folder;
       bool reused = false;
       try {

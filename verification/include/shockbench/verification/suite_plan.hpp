@@ -32,14 +32,18 @@ struct SuiteSelection {
   std::vector<std::string> variants;
 };
 
-struct SuiteRun {
-  CaseRequest request;     // dim and resolution resolved, never 0
-  std::string folder;      // the run's folder under <suite>/runs/
-  bool on_ladder = false;  // part of a case's ladder (convergence is fitted over these)
+struct PlannedRun {
+  CaseRequest request;  // dim and resolution resolved, never 0
+  std::string folder;   // the run's folder under <suite>/runs/
+  // Convergence is fitted over these: the ladder's runs and the gates' runs without overrides.
+  bool on_ladder = false;
+  // Relative work (particles x steps, estimated as particles x resolution x end time); 0 until
+  // estimated (estimate_costs).
+  double cost = 0.0;
 };
 
 struct SuitePlan {
-  std::vector<SuiteRun> runs;
+  std::vector<PlannedRun> runs;
   std::vector<Gate> gates;
 };
 
@@ -47,12 +51,22 @@ struct SuitePlan {
 SuitePlan plan_suite(const CaseLibrary& library, const SuiteSelection& selection,
                      const std::vector<Gate>& all_gates);
 
+// Fills in every run's cost from its preview (this prepares each run's initial conditions once).
+void estimate_costs(const CaseLibrary& library, SuitePlan& plan);
+
 // The folder of a request inside a suite: run_folder_name(), plus a short hash of the
 // overrides when there are any (so a gate's run with --set never collides with the plain one).
 std::string suite_folder_name(const CaseRequest& request);
 
-// The configuration hash the request's run.json will carry (ParameterSet::hash of the resolved
-// parameters): what `--resume` compares.
+// A run resolved without running it: the configuration hash its run.json will carry
+// (ParameterSet::hash of the resolved parameters, what `--resume` compares) and its size, for
+// time estimates. Throws ParameterError for bad input, as the run itself would.
+struct RunPreview {
+  std::string configuration_hash;
+  std::size_t particles = 0;
+  double end_time = 0.0;
+};
+RunPreview preview_run(const CaseLibrary& library, const CaseRequest& request);
 std::string configuration_hash(const CaseLibrary& library, const CaseRequest& request);
 
 }  // namespace shockbench::verification

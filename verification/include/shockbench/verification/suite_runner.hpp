@@ -29,7 +29,7 @@ struct SuiteRunOptions {
 // How one run ended, for progress lines.
 struct RunEvent {
   std::size_t index = 0, done = 0, total = 0;
-  const SuiteRun* run = nullptr;
+  const PlannedRun* run = nullptr;
   const RunOutcome* outcome = nullptr;
   bool reused = false;     // kept from an earlier suite (--resume)
   double elapsed_s = 0.0;  // since the suite started
