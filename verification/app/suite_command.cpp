@@ -12,8 +12,10 @@
 
 #include "commands.hpp"
 #include "perf_paths.hpp"
+#include <unistd.h>
 
 #include <shockbench/verification/atomic_file.hpp>
+#include <shockbench/verification/golden.hpp>
 #include <shockbench/verification/machine_context.hpp>
 #include <shockbench/verification/parameter_set.hpp>
 #include <shockbench/verification/process.hpp>
@@ -31,6 +33,8 @@ struct SuiteOptions {
   std::string suite = "quick", cases, variants, out, gates;
   int jobs = 0, threads = 0;
   bool resume = false, no_report = false, all_snapshots = false, quiet = false;
+  bool update_golden = false;
+  std::string golden;
 };
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -88,6 +92,49 @@ bool draw_report(const fs::path& out) {
     return false;
   }
   return true;
+}
+
+// `verify --update-golden`: makes the golden runs (one thread each) and rewrites their stored
+// figures, listing what changed.
+int update_golden(const SuiteOptions& o) {
+  const fs::path dir =
+      o.golden.empty() ? source_dir() / "verification" / "golden" : fs::path(o.golden);
+  const sv::CaseLibrary library = sv::CaseLibrary::embedded();
+  const fs::path scratch =
+      fs::temp_directory_path() / ("shockbench-golden-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  int status = 0;
+  for (const auto& request : sv::golden_requests()) {
+    sv::RunOptions ro;
+    ro.out_root = scratch;
+    ro.quiet = true;
+    ro.threads = 1;
+    ro.snapshots = false;
+    const sv::RunOutcome outcome = sv::run_case(library, request, ro);
+    const nlohmann::json now = sv::golden_values(request, outcome);
+    const fs::path file = sv::golden_file(dir, request);
+    std::size_t changed = 0;
+    bool is_new = true;
+    if (std::ifstream in{file}) {
+      is_new = false;
+      try {
+        changed = sv::compare_golden(nlohmann::json::parse(in), now).size();
+      } catch (const std::exception&) {
+        changed = 1;
+      }
+    }
+    if (!outcome.ok) status = 1;
+    sv::write_file_atomically(file, now.dump(1) + "\n");
+    std::printf("%-40s %s\n", file.filename().string().c_str(),
+                !outcome.ok ? ("FAILED: " + outcome.error).c_str()
+                : is_new    ? "new"
+                : changed   ? (std::to_string(changed) + " values changed").c_str()
+                            : "unchanged");
+  }
+  std::error_code ec;
+  fs::remove_all(scratch, ec);
+  std::printf("golden values in %s\n", dir.string().c_str());
+  return status;
 }
 
 // The whole command; returns the exit status.
@@ -229,7 +276,14 @@ void add_verify_command(CLI::App& app) {
   add_common_options(cmd, *o);
   cmd->add_option("--variants", o->variants,
                   "Comma list of variants (default: standard for quick, all for full)");
-  cmd->callback([o] { set_exit_status(run_suite_command(*o, false)); });
+  cmd->add_flag("--update-golden", o->update_golden,
+                "Instead of a suite: make the golden runs and rewrite the stored values the "
+                "regression tests compare against (verification/golden/)");
+  cmd->add_option("--golden", o->golden,
+                  "Folder of the golden values (default: the source tree's)");
+  cmd->callback([o] {
+    set_exit_status(o->update_golden ? update_golden(*o) : run_suite_command(*o, false));
+  });
 }
 
 void add_compare_command(CLI::App& app) {
