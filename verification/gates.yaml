@@ -171,3 +171,36 @@
   absolute: true
   max: 0.05
   reason: "mean density between 3h and the shock within 5% of 16 (Noh 1987); measured -3.97%, margin 1.0%"
+
+- id: sedov-2d-shock-radius-256
+  case: sedov
+  dim: 2
+  resolution: 256
+  quantity: metric
+  metric: shock_radius_error
+  absolute: true
+  max: 0.02
+  label: slow
+  reason: "the finest 2D rung: within 2% of the exact radius; measured -0.58% (66049 particles, 336 s), margin 1.4%"
+
+- id: sedov-3d-shock-radius-64
+  case: sedov
+  dim: 3
+  resolution: 64
+  quantity: metric
+  metric: shock_radius_error
+  absolute: true
+  max: 0.02
+  label: slow
+  reason: "the finest 3D rung: within 2% of the exact radius; measured -0.13% (274625 particles, 637 s), margin 1.9%"
+
+- id: noh-2d-post-shock-density-200
+  case: noh
+  dim: 2
+  resolution: 200
+  quantity: metric
+  metric: post_shock_density_error
+  absolute: true
+  max: 0.05
+  label: slow
+  reason: "within 5% of 16 outside 3h; measured -1.92% (160000 particles, 1538 s on a loaded machine), margin 3.1%"
