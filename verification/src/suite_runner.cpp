@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -140,9 +141,17 @@ std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& p
     if (on_event) on_event(e);
   };
 
+  // The longest runs first (by estimated cost): with several jobs the suite then ends soon after
+  // its longest run instead of waiting for one started last.
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return run_cost(plan.runs[a]) > run_cost(plan.runs[b]);
+  });
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t i = next++; i < n; i = next++) {
+    for (std::size_t k = next++; k < n; k = next++) {
+      const std::size_t i = order[k];
       const PlannedRun& r = plan.runs[i];
       const fs::path folder = options.out / "runs" / r.folder;
       bool reused = false;

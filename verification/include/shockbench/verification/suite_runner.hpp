@@ -36,9 +36,9 @@ struct RunEvent {
   double eta_s = -1.0;     // estimate of the time left; < 0 when unknown
 };
 
-// Runs (or reuses) every run of the plan; the outcomes are in plan order. Never throws for a
-// failing run: its outcome has ok = false and the error. `on_event` is called (from one thread
-// at a time) as each run ends.
+// Runs (or reuses) every run of the plan, the costliest first; the outcomes are in plan order.
+// Never throws for a failing run: its outcome has ok = false and the error. `on_event` is called
+// (from one thread at a time) as each run ends.
 std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& plan,
                                   const SuiteRunOptions& options,
                                   const std::function<void(const RunEvent&)>& on_event = {});
