@@ -109,6 +109,29 @@ TEST_F(VerifyCli, CompareShowsEachVariantAndTheBestPerField) {
   EXPECT_EQ(results["runs"].size(), 4u);
 }
 
+// The whole chain on a tiny suite: runs -> results.json -> the report (reports/, drawn by the
+// build's Python), whose every image must exist and be non-empty.
+TEST_F(VerifyCli, TheReportOfATinySuiteShowsOnlyImagesThatExist) {
+  write_gates(1.0);
+  const std::string with_report =
+      "--cases " + (dir_ / "cases").string() + " --out " + (dir_ / "out").string() + " --quiet";
+  const auto r = run_shockbench("verify " + with_report);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const std::string html = read_whole(dir_ / "out" / "report" / "index.html");
+  ASSERT_FALSE(html.empty());
+  std::size_t images = 0;
+  for (std::size_t at = html.find("src=\""); at != std::string::npos;
+       at = html.find("src=\"", at + 1)) {
+    const std::size_t begin = at + 5, end = html.find('"', begin);
+    const fs::path image = dir_ / "out" / "report" / html.substr(begin, end - begin);
+    EXPECT_TRUE(fs::exists(image) && fs::file_size(image) > 0) << image;
+    ++images;
+  }
+  // At least profiles of both runs, the convergence plot and the conservation plot.
+  EXPECT_GE(images, 4u) << html.substr(0, 2000);
+  EXPECT_NE(html.find("tiny-momentum"), std::string::npos) << "the gate is not on the page";
+}
+
 TEST_F(VerifyCli, BadInputGivesOneLineExitsTwoAndWritesNothing) {
   for (const std::string bad :
        {"verify --suite medium", "verify --variants standard,nope", "verify --cases nosuch",
