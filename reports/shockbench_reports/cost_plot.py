@@ -12,8 +12,14 @@ def plot_accuracy_cost(panels, colours, ylabel, title, out_png):
     """panels: list of (panel title, {variant: [(wall_s, error, n_label), ...]})."""
     ncol = min(3, len(panels))
     nrow = math.ceil(len(panels) / ncol)
-    height = 3.6 * nrow + 0.9  # 0.9 in on top for the title and the legend of variants
-    fig, axes = style.new_figure(nrow, ncol, figsize=(4.4 * ncol, height), squeeze=False)
+    # Wide enough for the title and the legend even with one panel; the legend's rows of
+    # variants (5 to a row at most) get their own space on top.
+    width = max(4.4 * ncol, 8.8)
+    legend_cols = min(len(colours), max(2, int(width / 1.7)), 5) or 1
+    legend_rows = math.ceil(len(colours) / legend_cols)
+    top = 0.55 + 0.28 * legend_rows  # inches above the panels for the title and the legend
+    height = 3.6 * nrow + top
+    fig, axes = style.new_figure(nrow, ncol, figsize=(width, height), squeeze=False)
     for ax in axes.ravel()[len(panels) :]:
         ax.set_visible(False)
     for ax, (name, series) in zip(axes.ravel(), panels):
@@ -43,11 +49,11 @@ def plot_accuracy_cost(panels, colours, ylabel, title, out_png):
     fig.legend(
         handles=handles,
         loc="upper center",
-        ncol=min(len(handles), 5),
+        ncol=legend_cols,
         frameon=False,
         bbox_to_anchor=(0.5, 1 - 0.4 / height),
     )
     fig.subplots_adjust(
-        left=0.07, right=0.98, bottom=0.55 / height, top=1 - 1.05 / height, wspace=0.3, hspace=0.5
+        left=0.8 / width, right=0.98, bottom=0.55 / height, top=1 - (top + 0.3) / height, wspace=0.3, hspace=0.5
     )
     return style.save(fig, out_png)
