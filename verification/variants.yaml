@@ -119,3 +119,50 @@ no-conductivity:
     alpha_min: 0.1
     beta: 2.0
     conductivity: false
+
+rsph:
+  Variant:
+    description: "Regularized SPH, one level: stepwise h (h = eta Delta, fixed between regularizations), kernel-averaged pair kernel, alpha-beta viscosity (alpha = 1, beta = 2), scatter regularization onto the lattice every 5 steps, initial state sampled onto it (Omang, Borve & Trulsen)"
+  Scheme:
+    kernel: cubic
+    eta: 1.2
+    smoothing: stepwise
+    pair_kernel: kernel_average
+    momentum: monaghan92
+    viscosity: alpha_beta
+    viscosity_switch: none
+    alpha: 1.0
+    beta: 2.0
+    conductivity: false
+  Regularization:
+    enabled: true
+    interval: 5
+    transfer: scatter
+    levels: 0
+    coarse_spacing: 1
+
+rsph-levels:
+  Variant:
+    description: "rsph with two levels (h_1 = h_0 / 2): coarse lattice 2 / resolution, the fine one (1 / resolution, as rsph) where h |grad f| / f > 0.1 for f = rho or p, with a buffer of 2 coarse smoothing lengths; levels change at each regularization (every 5 steps)"
+  Scheme:
+    kernel: cubic
+    eta: 1.2
+    smoothing: stepwise
+    pair_kernel: kernel_average
+    momentum: monaghan92
+    viscosity: alpha_beta
+    viscosity_switch: none
+    alpha: 1.0
+    beta: 2.0
+    conductivity: false
+  Regularization:
+    enabled: true
+    interval: 5
+    transfer: scatter
+    levels: 1
+    coarse_spacing: 2
+    refine: true
+    refine_field: both
+    r_up: 0.1
+    r_down: 0.02
+    buffer: 2

@@ -22,9 +22,15 @@ Enum parse_enum(std::string_view what, std::string_view name,
                               + "' is unknown (allowed: " + allowed + ")");
 }
 
-constexpr std::array<std::pair<std::string_view, SmoothingMode>, 2> smoothing_names{{
+constexpr std::array<std::pair<std::string_view, SmoothingMode>, 3> smoothing_names{{
     {"fixed", SmoothingMode::fixed},
     {"adaptive", SmoothingMode::adaptive},
+    {"stepwise", SmoothingMode::stepwise},
+}};
+constexpr std::array<std::pair<std::string_view, PairKernel>, 3> pair_kernel_names{{
+    {"own", PairKernel::own},
+    {"mean_h", PairKernel::mean_h},
+    {"kernel_average", PairKernel::kernel_average},
 }};
 constexpr std::array<std::pair<std::string_view, MomentumForm>, 2> momentum_names{{
     {"grad_h", MomentumForm::grad_h},
@@ -99,6 +105,12 @@ std::string_view to_string(ViscositySwitch type) {
 SmoothingMode parse_smoothing_mode(std::string_view name) {
   return parse_enum("smoothing mode", name, smoothing_names);
 }
+std::string_view to_string(PairKernel kernel) {
+  return name_of(kernel, pair_kernel_names);
+}
+PairKernel parse_pair_kernel(std::string_view name) {
+  return parse_enum("pair kernel", name, pair_kernel_names);
+}
 MomentumForm parse_momentum_form(std::string_view name) {
   return parse_enum("momentum form", name, momentum_names);
 }
@@ -116,6 +128,11 @@ void Scheme::validate() const {
           h_tolerance, "in (0, 0.01]");
   require(h_max_iterations >= 1 && h_max_iterations <= 1000, "h_max_iterations", h_max_iterations,
           "in [1, 1000]");
+  if (pair_kernel != PairKernel::own && smoothing != SmoothingMode::stepwise) {
+    throw std::invalid_argument("scheme parameter pair_kernel = "
+                                + std::string(to_string(pair_kernel))
+                                + " needs smoothing = stepwise (allowed otherwise: own)");
+  }
   require(finite(gamma) && gamma > 1.0, "gamma", gamma, "> 1");
   require(finite(alpha) && alpha >= 0.0, "alpha", alpha, ">= 0");
   require(finite(beta) && beta >= 0.0, "beta", beta, ">= 0");
@@ -145,6 +162,7 @@ std::vector<std::pair<std::string, std::string>> parameters(const Scheme& s) {
       {"smoothing", std::string(to_string(s.smoothing))},
       {"h_tolerance", number(s.h_tolerance)},
       {"h_max_iterations", std::to_string(s.h_max_iterations)},
+      {"pair_kernel", std::string(to_string(s.pair_kernel))},
       {"momentum", std::string(to_string(s.momentum))},
       {"gamma", number(s.gamma)},
       {"viscosity", std::string(to_string(s.viscosity))},
@@ -182,6 +200,8 @@ void set_parameter(Scheme& s, std::string_view key, std::string_view value) {
                                   + "' is not an integer");
     }
     s.h_max_iterations = static_cast<int>(n);
+  } else if (key == "pair_kernel") {
+    s.pair_kernel = parse_pair_kernel(value);
   } else if (key == "momentum") {
     s.momentum = parse_momentum_form(value);
   } else if (key == "gamma") {
@@ -224,15 +244,25 @@ void set_parameter(Scheme& s, std::string_view key, std::string_view value) {
 
 std::string describe(const Scheme& s) {
   std::string text;
-  text += s.momentum == MomentumForm::grad_h
-              ? (s.smoothing == SmoothingMode::adaptive
-                     ? "grad-h SPH, Price 2012 eqs. (43)-(45)"
-                     : "two-term variable-h SPH with Omega = 1 (Price 2012 eqs. (43)-(45))")
-              : "symmetrised SPH with kernel-averaged gradient, Monaghan 1992";
+  if (s.pair_kernel != PairKernel::own) {
+    text += s.pair_kernel == PairKernel::mean_h
+                ? "symmetric SPH with the pair kernel W((h_i + h_j)/2) in density and force"
+                : "symmetric SPH with the kernel average [W(h_i) + W(h_j)]/2 in density and force "
+                  "(Hernquist & Katz 1989; Monaghan 1992 form)";
+  } else {
+    text += s.momentum == MomentumForm::grad_h
+                ? (s.smoothing == SmoothingMode::adaptive
+                       ? "grad-h SPH, Price 2012 eqs. (43)-(45)"
+                       : "two-term variable-h SPH with Omega = 1 (Price 2012 eqs. (43)-(45))")
+                : "symmetrised SPH with kernel-averaged gradient, Monaghan 1992";
+  }
   text += "; ";
   text += s.smoothing == SmoothingMode::adaptive
               ? "h = eta (m/rho)^(1/d) by Newton-Raphson/bisection (Price 2012 sec. 2.6)"
-              : "fixed h";
+              : (s.smoothing == SmoothingMode::stepwise
+                     ? "stepwise h = h_0 2^-level, changed only at regularization (Regularized "
+                       "SPH, Omang, Borve & Trulsen)"
+                     : "fixed h");
   text += "; viscosity ";
   text += s.viscosity == ViscosityForm::alpha_beta
               ? "alpha-beta, Monaghan 1992"

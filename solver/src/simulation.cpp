@@ -268,6 +268,35 @@ void Simulation<Dim>::run_until(double t_end,
 }
 
 template <int Dim>
+ConservationErrors<Dim> Simulation<Dim>::remap(ParticleSet<Dim> particles) {
+  particles.check_consistent();
+  if (particles.size() == 0) throw std::invalid_argument("remap: no particles");
+  const ConservedTotals<Dim> before = totals();
+  particles_ = std::move(particles);
+  n_real_ = particles_.size();
+  ghosts_ = WallGhosts<Dim>{};
+  x0_.clear();
+  v0_.clear();
+  u0_.clear();
+  force_rebuild_ = true;
+  const ConservedTotals<Dim> after = totals();
+  const ConservationErrors<Dim> change = conservation_errors(before, after);
+  // The integrator's reference moves by the remap's change, so that worst_ measures the
+  // integrator alone (the remap's part is in remap_drift_).
+  initial_.mass += after.mass - before.mass;
+  initial_.momentum += after.momentum - before.momentum;
+  initial_.kinetic += after.kinetic - before.kinetic;
+  initial_.thermal += after.thermal - before.thermal;
+  remap_drift_.mass += std::abs(change.mass);
+  remap_drift_.energy += std::abs(change.energy);
+  for (int k = 0; k < Dim; ++k) remap_drift_.momentum[k] += std::abs(change.momentum[k]);
+  ++remaps_;
+  StepReport report;
+  evaluate(0.0, report);
+  return change;
+}
+
+template <int Dim>
 Vec<Dim> Simulation<Dim>::total_force() const {
   Vec<Dim> f = Vec<Dim>::Zero();
   for (std::size_t i = 0; i < n_real_; ++i) f += particles_.m[i] * particles_.a[i];

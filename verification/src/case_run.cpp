@@ -1,6 +1,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include <omp.h>
 
@@ -154,6 +155,13 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
   try {
     sv::Simulation<Dim> sim(std::move(prepared.initial.particles), prepared.initial.boundary,
                             s.scheme, s.options);
+    // Regularized SPH: the initial state onto the lattice, then the trigger after every step.
+    std::optional<sv::Regularizer<Dim>> regularizer;
+    sv::ConservationErrors<Dim> start_change;
+    if (prepared.regularization) {
+      regularizer.emplace(*prepared.regularization, sim.boundary());
+      start_change = regularizer->start(sim);
+    }
     sv::ConservationLog<Dim> log(folder / "conservation.csv", sim.initial_totals());
     log.record(0, 0.0, 0.0, sim.initial_totals());
     auto write = [&](int index) {
@@ -169,10 +177,12 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
                           s.end_time, options.quiet);
     for (int k = 1; k <= s.snapshots; ++k) {
       const double t_out = k == s.snapshots ? s.end_time : s.end_time * k / s.snapshots;
-      sim.run_until(t_out, [&](const sv::StepReport& r) {
+      while (sim.time() < t_out) {
+        const sv::StepReport r = sim.step(t_out);
+        if (regularizer) regularizer->after_step(sim);
         log.record(r.step, r.time, r.dt, sim.totals());
         progress.update(std::size_t(r.step), r.time, r.dt, sim.n_real());
-      });
+      }
       if (options.snapshots || k == s.snapshots) write(k);
       sim.sync_point();
     }
@@ -236,6 +246,33 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
         {"final", totals_json(sim.totals())},
         {"worst_relative_error",
          {{"mass", worst.mass}, {"momentum", worst_momentum}, {"energy", worst.energy}}}};
+    if (regularizer) {
+      const auto& g = regularizer->summary();
+      const auto drift = sim.remap_drift();
+      double worst_p = 0.0, sum_p = 0.0;
+      for (int k = 0; k < Dim; ++k) {
+        worst_p = std::max(worst_p, g.worst_drift.momentum[k]);
+        sum_p = std::max(sum_p, drift.momentum[k]);
+      }
+      run["regularization"] = {
+          {"count", g.count},
+          {"by_interval", g.by_interval},
+          {"by_displacement", g.by_displacement},
+          {"by_unity_error", g.by_unity_error},
+          {"worst_relative_drift",
+           {{"mass", g.worst_drift.mass}, {"momentum", worst_p}, {"energy", g.worst_drift.energy}}},
+          {"summed_relative_drift",
+           {{"mass", drift.mass}, {"momentum", sum_p}, {"energy", drift.energy}}},
+          {"nearest_node_fallbacks", g.nearest_node_fallbacks},
+          {"start", std::string(sv::to_string(regularizer->plan().start))},
+          {"start_relative_change",
+           {{"mass", start_change.mass},
+            {"momentum", start_change.momentum.norm()},
+            {"energy", start_change.energy}}},
+          {"levels", regularizer->plan().levels.max_level},
+          {"finest_level_present", regularizer->grid().max_level()}};
+    }
+    run["particles_final"] = sim.n_real();
     run["steps"] = sim.state().step;
     run["neighbour_rebuilds"] = sim.neighbour_rebuilds();
     run["mean_neighbours"] = sim.mean_neighbours();

@@ -2,6 +2,7 @@
 #include <stdexcept>
 
 #include <shockbench/solver/lattice_density.hpp>
+#include <shockbench/verification/case_regularization.hpp>
 #include <shockbench/verification/case_setup.hpp>
 
 namespace shockbench::verification {
@@ -99,8 +100,9 @@ sv::InitialConditions<Dim> sod_initial(ParameterSet& p, const CaseSettings& s) {
     // Masses scaled by 1/S so that SPH's own summation density of both undisturbed lattices is
     // the state's density (lattice_density.hpp); otherwise a resolution-independent bias of
     // S - 1 (1.8e-3 in 1D at eta = 1.2) floors the density error and the convergence order.
-    const double factor = sv::lattice_summation_factor<Dim>(
-        s.scheme.kernel, q.lattice, s.scheme.eta, s.scheme.smoothing != sv::SmoothingMode::fixed);
+    const double factor =
+        sv::lattice_summation_factor<Dim>(s.scheme.kernel, q.lattice, s.scheme.eta,
+                                          s.scheme.smoothing == sv::SmoothingMode::adaptive);
     for (double& m : ic.particles.m) m /= factor;
   }
   return ic;
@@ -208,6 +210,7 @@ PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& re
   if (s.problem == "sod") out.initial = sod_initial<Dim>(p, s);
   if (s.problem == "sedov") out.initial = sedov_initial<Dim>(p, s);
   if (s.problem == "noh") out.initial = noh_initial<Dim>(p, s);
+  out.regularization = read_regularization<Dim>(p, s.scheme.kernel, s.scheme.eta, s.resolution);
   p.check_all_used();
   return out;
 }

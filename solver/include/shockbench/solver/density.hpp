@@ -27,6 +27,7 @@
 #include <shockbench/solver/box.hpp>
 #include <shockbench/solver/minimum_image.hpp>
 #include <shockbench/solver/neighbour_list.hpp>
+#include <shockbench/solver/pair_density.hpp>
 #include <shockbench/solver/particle_set.hpp>
 #include <shockbench/solver/scheme.hpp>
 #include <shockbench/solver/smoothing_length.hpp>
@@ -74,6 +75,9 @@ DensityReport density_loop(ParticleSet<Dim>& particles, std::size_t n_active,
   const bool all = options.only.empty();
   const auto count = static_cast<std::ptrdiff_t>(all ? n_active : options.only.size());
   const bool adaptive = scheme.smoothing == SmoothingMode::adaptive;
+  // Symmetric pair kernels (stepwise levels): the sums run over every listed neighbour within
+  // support max(h_i, h_j), which a list by the max rule holds (h does not change in this mode).
+  const bool pair = scheme.pair_kernel != PairKernel::own;
   const double inf = std::numeric_limits<double>::infinity();
   work.cache.resize(static_cast<std::size_t>(omp_get_max_threads()));
   work.status.resize(n_active);
@@ -94,9 +98,26 @@ DensityReport density_loop(ParticleSet<Dim>& particles, std::size_t n_active,
       const std::size_t i = all ? static_cast<std::size_t>(k) : options.only[k];
       const double reach_i = reach.empty() ? inf : reach[i];
       const double h_max = reach_i / K::support;
+      const auto neighbours = list.of(i);
+      if (pair) {
+        const DensitySums<Dim> sums =
+            pair_density_sums<K, Dim>(particles, i, neighbours, separation, scheme.pair_kernel);
+        work.status[i] = SmoothingStatus::converged;
+        ++iterations;
+        max_iterations = std::max(max_iterations, 1);
+        ++updated;
+        const double div_v = sums.div_v(1.0);
+        particles.rho[i] = sums.rho;
+        particles.omega[i] = 1.0;
+        particles.ddiv_v_dt[i] = options.dt_since_previous > 0.0
+                                     ? (div_v - particles.div_v[i]) / options.dt_since_previous
+                                     : 0.0;
+        particles.div_v[i] = div_v;
+        particles.curl_v[i] = sums.curl_v(1.0);
+        continue;
+      }
       const Vec<Dim> xi = x[i];
       const Vec<Dim> vi = v[i];
-      const auto neighbours = list.of(i);
       cache.reserve(neighbours.size());
       NeighbourCacheWriter<Dim> out(cache);
       const double reach2 = reach_i * reach_i;

@@ -39,20 +39,28 @@ struct ForceWorkspace {
   std::vector<PairBuffer<Dim>> buffers;  // one per thread
 };
 
-// Calls f.template operator()<Formulation<...>>() for the scheme's momentum form, viscosity form
-// and conductivity flag.
+// Calls f.template operator()<Formulation<...>>() for the scheme's momentum form, viscosity form,
+// conductivity flag and pair kernel. A symmetric pair kernel (Scheme::pair_kernel) makes grad_h
+// and monaghan92 one form (Omega = 1, one kernel per pair): kernel_average is monaghan92's
+// dW_bar, mean_h the MeanH formulation.
 template <typename F>
 decltype(auto) with_formulation(const Scheme& s, F&& f) {
-  const auto pick = [&]<MomentumForm M, ViscosityForm V>() -> decltype(auto) {
-    if (s.conductivity) return f.template operator()<Formulation<M, V, true>>();
-    return f.template operator()<Formulation<M, V, false>>();
+  const auto pick = [&]<MomentumForm M, ViscosityForm V, bool MeanH>() -> decltype(auto) {
+    if (s.conductivity) return f.template operator()<Formulation<M, V, true, MeanH>>();
+    return f.template operator()<Formulation<M, V, false, MeanH>>();
   };
-  const auto pick_v = [&]<MomentumForm M>() -> decltype(auto) {
+  const auto pick_v = [&]<MomentumForm M, bool MeanH = false>()->decltype(auto) {
     if (s.viscosity == ViscosityForm::alpha_beta) {
-      return pick.template operator()<M, ViscosityForm::alpha_beta>();
+      return pick.template operator()<M, ViscosityForm::alpha_beta, MeanH>();
     }
-    return pick.template operator()<M, ViscosityForm::signal_velocity>();
+    return pick.template operator()<M, ViscosityForm::signal_velocity, MeanH>();
   };
+  if (s.pair_kernel == PairKernel::mean_h) {
+    return pick_v.template operator()<MomentumForm::monaghan92, true>();
+  }
+  if (s.pair_kernel == PairKernel::kernel_average) {
+    return pick_v.template operator()<MomentumForm::monaghan92>();
+  }
   if (s.momentum == MomentumForm::grad_h) return pick_v.template operator()<MomentumForm::grad_h>();
   return pick_v.template operator()<MomentumForm::monaghan92>();
 }
@@ -63,7 +71,7 @@ void prepare_force_sources(const ParticleSet<Dim>& p, const Scheme& s,
                            std::vector<ForceSource<Dim>>& source) {
   const std::size_t n = p.size();
   source.resize(n);
-  const bool grad_h = s.momentum == MomentumForm::grad_h;
+  const bool grad_h = s.momentum == MomentumForm::grad_h && s.pair_kernel == PairKernel::own;
   const auto count = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < count; ++i) {

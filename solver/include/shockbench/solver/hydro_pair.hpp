@@ -47,12 +47,14 @@ struct alignas(64) ForceSource {
   PairSide side;
 };
 
-// Compile-time choice of the pair equations (see with_formulation in forces.hpp).
-template <MomentumForm M, ViscosityForm V, bool Conduction>
+// Compile-time choice of the pair equations (see with_formulation in forces.hpp). MeanH: both
+// sides use dW/dr at h_ij = (h_a + h_b)/2 (Scheme::pair_kernel mean_h; with monaghan92 only).
+template <MomentumForm M, ViscosityForm V, bool Conduction, bool MeanH = false>
 struct Formulation {
   static constexpr MomentumForm momentum = M;
   static constexpr ViscosityForm viscosity = V;
   static constexpr bool conduction = Conduction;
+  static constexpr bool mean_h = MeanH;
 };
 
 struct PairCoefficients {
@@ -77,9 +79,21 @@ inline PairScalars pair_interaction(const PairSide& a, const PairSide& b, double
                                     const PairCoefficients& c) {
   const double r = std::sqrt(r2);
   const double r_inv = 1.0 / r;
-  const double dW_a = a.grad_norm * K::df(r * a.h_inv);
-  const double dW_b = b.grad_norm * K::df(r * b.h_inv);
-  const double dW_bar = 0.5 * (dW_a + dW_b);
+  double dW_a, dW_b, dW_bar;
+  if constexpr (Form::mean_h) {
+    // sigma / h_ij^(d+1) f'(r / h_ij) = [sigma / h_a^d] (h_a / h_ij)^d / h_ij, from side a's
+    // grad_norm = sigma / h_a^(d+1) (no pow per pair).
+    const double h_ij_inv = 2.0 / (a.h + b.h);
+    const double scale = a.grad_norm * a.h;
+    const double ratio = a.h * h_ij_inv;
+    dW_bar = scale * K::h_power(ratio) * h_ij_inv * K::df(r * h_ij_inv);
+    dW_a = dW_bar;
+    dW_b = dW_bar;
+  } else {
+    dW_a = a.grad_norm * K::df(r * a.h_inv);
+    dW_b = b.grad_norm * K::df(r * b.h_inv);
+    dW_bar = 0.5 * (dW_a + dW_b);
+  }
   const double w = vx * r_inv;
   const double rho_bar = 0.5 * (a.rho + b.rho);
   const double s_bar = 0.5 * (a.visc_scale + b.visc_scale);

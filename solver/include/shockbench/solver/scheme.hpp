@@ -40,12 +40,23 @@
 
 namespace shockbench::solver {
 
-// How h is found. (A third mode, `stepwise` - Regularized SPH levels, h from `level`, no Omega
-// terms - is planned and will be added here.)
+// How h is found.
 enum class SmoothingMode {
   fixed,     // h is left unchanged by the density pass; Omega = 1
   adaptive,  // grad-h: h = eta (m/rho)^(1/d) solved with rho (Price 2012 sec. 2.6)
+  stepwise,  // Regularized SPH levels (METHOD.md sec. 2): h = h_0 2^-level, set by the
+             // regularization (regularize.hpp) and left unchanged by the density pass; Omega = 1
 };
+
+// The kernel a pair (i, j) uses in the density sum and the pressure force (METHOD.md sec. 2
+// item 3, level_pair.hpp). `own`: each side its own h, as the momentum form says (gather density
+// rho_i = sum m_j W(h_i)); the others need SmoothingMode::stepwise and make density and force
+// symmetric in i, j: rho_i = sum m_j W_ij, dv_i/dt = -sum m_j (P_i/rho_i^2 + P_j/rho_j^2
+// + Pi_ij) grad W_ij (the monaghan92 form; grad_h coincides with it when Omega = 1 and both sides
+// share one kernel) with
+//   mean_h          W_ij = W(h_ij), h_ij = (h_i + h_j)/2
+//   kernel_average  W_ij = [W(h_i) + W(h_j)]/2 (Hernquist & Katz 1989).
+enum class PairKernel { own, mean_h, kernel_average };
 
 enum class MomentumForm {
   grad_h,      // Price 2012 eqs. (43)-(45), with Omega_i, Omega_j
@@ -73,6 +84,8 @@ struct Scheme {
   SmoothingMode smoothing = SmoothingMode::adaptive;
   double h_tolerance = 1e-6;  // relative error of h (rho/m)^(1/d) against eta in the h solve
   int h_max_iterations = 64;  // Newton-Raphson with bisection fallback
+
+  PairKernel pair_kernel = PairKernel::own;  // non-own needs smoothing = stepwise
 
   MomentumForm momentum = MomentumForm::grad_h;
   double gamma = 1.4;  // ideal-gas adiabatic index, P = (gamma - 1) rho u
@@ -119,6 +132,8 @@ std::string_view to_string(SmoothingMode mode);
 std::string_view to_string(MomentumForm form);
 std::string_view to_string(ViscosityForm form);
 std::string_view to_string(ViscositySwitch type);
+std::string_view to_string(PairKernel kernel);
+PairKernel parse_pair_kernel(std::string_view name);
 SmoothingMode parse_smoothing_mode(std::string_view name);
 MomentumForm parse_momentum_form(std::string_view name);
 ViscosityForm parse_viscosity_form(std::string_view name);

@@ -81,6 +81,14 @@ class Simulation {
   void run_until(double t_end, const std::function<void(const StepReport&)>& observer = {});
   // Marks an output time: the next step rebuilds the neighbour lists (see header comment).
   void sync_point() { force_rebuild_ = true; }
+  // Replaces the real particles between two steps (a regularization, regularize.hpp): drops the
+  // ghosts and the lists, re-evaluates densities and forces of the new set (d(div v)/dt = 0, as
+  // at a start) and keeps RunState. The totals' change (new minus old) is the remap's own drift:
+  // it is added to remap_drift() and the integrator's reference totals move by it, so
+  // worst_errors() keeps measuring the integrator (and boundaries) alone. Returns the signed
+  // relative change (as conservation_errors). Throws std::invalid_argument for an empty or
+  // inconsistent set.
+  ConservationErrors<Dim> remap(ParticleSet<Dim> particles);
 
   const ParticleSet<Dim>& particles() const { return particles_; }
   std::size_t n_real() const { return n_real_; }
@@ -94,6 +102,9 @@ class Simulation {
   // Largest |error| over the run so far (relative, as in conservation_errors); the momentum
   // error is that of the balance P - P0 - I.
   const ConservationErrors<Dim>& worst_errors() const { return worst_; }
+  // Sum of |signed relative change| of every remap so far (mass, momentum per axis, energy).
+  const ConservationErrors<Dim>& remap_drift() const { return remap_drift_; }
+  std::size_t remaps() const { return remaps_; }
   // The boundary impulse I (see the header comment).
   const Vec<Dim>& boundary_impulse() const { return impulse_; }
   double mean_neighbours() const;
@@ -132,6 +143,8 @@ class Simulation {
   ConservedTotals<Dim> initial_;
   ConservationErrors<Dim> worst_;
   Vec<Dim> impulse_ = Vec<Dim>::Zero();
+  ConservationErrors<Dim> remap_drift_;
+  std::size_t remaps_ = 0;
 };
 
 }  // namespace shockbench::solver

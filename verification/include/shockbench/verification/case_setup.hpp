@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <shockbench/solver/initial_conditions.hpp>
+#include <shockbench/solver/regularization_driver.hpp>
 #include <shockbench/solver/scheme.hpp>
 #include <shockbench/solver/simulation.hpp>
 #include <shockbench/verification/case_library.hpp>
@@ -49,6 +50,8 @@ template <int Dim>
 struct PreparedCase {
   CaseSettings settings;
   solver::InitialConditions<Dim> initial;
+  // Regularized SPH: set when the Regularization section enables it (case_regularization.hpp).
+  std::optional<solver::RegularizationPlan<Dim>> regularization;
   ParameterSet parameters;  // the resolved configuration, every key read
 };
 

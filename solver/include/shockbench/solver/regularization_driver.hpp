@@ -1,0 +1,109 @@
+#pragma once
+// The regularization driver of Regularized SPH (METHOD.md sec. 3): decides after each step whether
+// to regularize (RegularizationTrigger: every N_reg steps, lattice displacement, partition-of-unity
+// error), makes the level field (static regions, optional dynamic refinement, grading), the level
+// lattices, transfers the particles (regularize.hpp) and hands the new set to
+// Simulation::remap(). It lives beside the Simulation, not inside it: a run loop calls
+//
+//   Simulation sim(...);  Regularizer reg(plan, sim.boundary());
+//   reg.start(sim);                        (plan.start: the initial state onto the lattice)
+//   loop: sim.step(t);  reg.after_step(sim);
+//
+// State kept here (not in RunState; a restart from a snapshot restarts the trigger count and the
+// lattice record, so restarted RSPH runs do not repeat the uninterrupted run bit for bit): the
+// level grid, steps since the last regularization, the lattice positions (displacement trigger)
+// and the next free particle id.
+//
+// Measures: the displacement trigger reads only the particle positions; the unity-error trigger
+// and dynamic refinement need neighbour lists, built here over the simulation's particles
+// (real and wall ghosts) with a cell list of the scheme's kernel support.
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include <shockbench/solver/diagnostics.hpp>
+#include <shockbench/solver/level_nodes.hpp>
+#include <shockbench/solver/level_regions.hpp>
+#include <shockbench/solver/levels.hpp>
+#include <shockbench/solver/refinement.hpp>
+#include <shockbench/solver/regularization_trigger.hpp>
+#include <shockbench/solver/regularize.hpp>
+#include <shockbench/solver/simulation.hpp>
+
+namespace shockbench::solver {
+
+// How start() puts the initial state onto the lattice: not at all, by the plan's transfer, or by
+// nearest-particle sampling (lattice_sampling.hpp: keeps initial discontinuities sharp).
+enum class StartRule { none, transfer, nearest };
+StartRule parse_start_rule(std::string_view name);  // "none", "transfer", "nearest"
+std::string_view to_string(StartRule rule);
+
+template <int Dim>
+struct RegularizationPlan {
+  LevelHierarchy levels;           // h_0 (length), eta = h / Delta, K
+  RegularizationTrigger trigger;   // when
+  RegularizationOptions transfer;  // how (scatter or gather, kernel, ...)
+  LevelRegions<Dim> regions;       // static refinement regions
+  bool refine = false;             // dynamic refinement by the indicator (refinement.hpp)
+  RefinementCriterion criterion;   // used when refine
+  bool refine_on_both = false;     // indicator max(r_density, r_pressure) (criterion.field unused)
+  StartRule start = StartRule::transfer;
+
+  // Throws std::invalid_argument naming the bad part (levels, trigger, transfer, regions,
+  // criterion).
+  void validate() const;
+};
+
+// What the regularizations of a run did (all counts since construction).
+template <int Dim>
+struct RegularizationSummary {
+  std::size_t count = 0;  // regularizations done (start included)
+  std::size_t by_interval = 0, by_displacement = 0, by_unity_error = 0;
+  ConservationErrors<Dim> worst_drift;  // largest |relative change| of one regularization
+  std::size_t last_particles = 0;       // particles after the last one
+  std::size_t nearest_node_fallbacks = 0, empty_nodes = 0;
+  double last_displacement = 0.0;  // the measure at the last check (0 if not measured)
+  double last_unity_error = 0.0;
+};
+
+template <int Dim>
+class Regularizer {
+ public:
+  // domain: the simulation's box and faces (the lattice fills domain.box). inside_body: no node
+  // is made where it is true (empty: no body). Throws std::invalid_argument for a bad plan.
+  Regularizer(RegularizationPlan<Dim> plan, const WallSpec<Dim>& domain,
+              BodyPredicate<Dim> inside_body = {});
+
+  // Puts the current state onto the lattice by plan.start (with the level field refined from it
+  // when plan.refine). Call once, before the first step. Returns the signed relative change of
+  // the totals (zero for StartRule::none).
+  ConservationErrors<Dim> start(Simulation<Dim>& sim);
+  // After a step: the trigger decides; returns the reason it fired (none: nothing done).
+  TriggerReason after_step(Simulation<Dim>& sim);
+  // Regularizes unconditionally (the level field is refined first when plan.refine).
+  RegularizationReport<Dim> regularize_now(Simulation<Dim>& sim);
+
+  const LevelGrid<Dim>& grid() const { return grid_; }
+  const RegularizationPlan<Dim>& plan() const { return plan_; }
+  const RegularizationSummary<Dim>& summary() const { return summary_; }
+  const RegularizationReport<Dim>& last_report() const { return last_; }
+
+ private:
+  void note(const RegularizationReport<Dim>& report);
+  void refine(const Simulation<Dim>& sim);
+  void remember_lattice(const ParticleSet<Dim>& particles);
+
+  RegularizationPlan<Dim> plan_;
+  WallSpec<Dim> domain_;
+  BodyPredicate<Dim> inside_body_;
+  LevelGrid<Dim> grid_;
+  LatticeRecord<Dim> record_;
+  long steps_since_ = 0;
+  std::int64_t next_id_ = 0;
+  bool have_record_ = false;
+  RegularizationSummary<Dim> summary_;
+  RegularizationReport<Dim> last_;
+};
+
+}  // namespace shockbench::solver
