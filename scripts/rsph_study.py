@@ -18,7 +18,6 @@ x_c = 0.92745 t).
 """
 
 import argparse
-import csv
 import json
 import math
 import pathlib
@@ -51,11 +50,10 @@ def run(binary, case, dim, variant, resolution, out, sets=(), tag=None):
     if info.get("status") != "ok":
         return {"status": info.get("status"), "error": info.get("error"), "folder": str(folder)}
     l1 = None
-    with open(folder / "errors.csv") as f:
-        for row in csv.DictReader(f):
-            if row["field"] == "rho" and row["weighting"] == "particle" and row["profile"] in (
-                    "particle", "x", "r") and l1 is None:
-                l1 = float(row["L1"])
+    # errors.json (errors.csv leaves the mask text, which holds a comma, unquoted)
+    for row in json.loads((folder / "errors.json").read_text()):
+        if row["field"] == "rho" and row["weighting"] == "particle" and l1 is None:
+            l1 = float(row["L1"])
     return {"status": "ok", "L1_rho": l1, "wall_s": info["wall_s"],
             "particles": info.get("particles_final", info["particles"]),
             "particles_initial": info["particles"], "steps": info["steps"],
@@ -69,9 +67,10 @@ def last_snapshot(folder):
 
 def contact_width(folder, t):
     with h5py.File(last_snapshot(folder), "r") as f:
-        group = f["PartType0"] if "PartType0" in f else f
-        x = np.asarray(group["Coordinates"])[:, 0] if "Coordinates" in group else np.asarray(group["x"])[:, 0]
-        rho = np.asarray(group["Density"]) if "Density" in group else np.asarray(group["rho"])
+        x = np.asarray(f["PartType0/Coordinates"]).reshape(-1)
+        rho = np.asarray(f["PartType0/Densities"])
+        if x.size != rho.size:
+            x = np.asarray(f["PartType0/Coordinates"])[:, 0]
     xc = CONTACT_SPEED * t
     keep = np.abs(x - xc) < 0.1
     order = np.argsort(x[keep])

@@ -122,7 +122,7 @@ no-conductivity:
 
 rsph:
   Variant:
-    description: "Regularized SPH, one level: stepwise h (h = eta Delta, fixed between regularizations), kernel-averaged pair kernel, alpha-beta viscosity (alpha = 1, beta = 2), scatter regularization onto the lattice every 5 steps, initial state sampled onto it (Omang, Borve & Trulsen)"
+    description: "Regularized SPH, one level: stepwise h (h = eta Delta, fixed between regularizations), kernel-averaged pair kernel, alpha-beta viscosity (alpha = 1, beta = 2), scatter regularization (interpolating M4prime remeshing kernel) onto the lattice every 5 steps, initial state sampled onto it (Omang, Borve & Trulsen)"
   Scheme:
     kernel: cubic
     eta: 1.2
@@ -138,6 +138,7 @@ rsph:
     enabled: true
     interval: 5
     transfer: scatter
+    transfer_kernel: m4prime
     levels: 0
     coarse_spacing: 1
 
@@ -159,6 +160,7 @@ rsph-levels:
     enabled: true
     interval: 5
     transfer: scatter
+    transfer_kernel: m4prime
     levels: 1
     coarse_spacing: 2
     refine: true

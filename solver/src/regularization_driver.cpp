@@ -170,6 +170,7 @@ void Regularizer<Dim>::note(const RegularizationReport<Dim>& report) {
   summary_.last_particles = report.new_particles;
   summary_.nearest_node_fallbacks += report.nearest_node_fallbacks;
   summary_.empty_nodes += report.empty_nodes;
+  summary_.positive_kernel_fallbacks += report.positive_kernel_fallbacks;
 }
 
 template struct RegularizationPlan<1>;

@@ -28,8 +28,10 @@ TransferSmoothing parse_transfer_smoothing(std::string_view name) {
   if (name == "particle") return TransferSmoothing::particle;
   if (name == "mean_h") return TransferSmoothing::mean_h;
   if (name == "kernel_average") return TransferSmoothing::kernel_average;
-  throw std::invalid_argument("transfer smoothing '" + std::string(name)
-                              + "' is unknown (allowed: particle, mean_h, kernel_average)");
+  if (name == "m4prime") return TransferSmoothing::m4prime;
+  throw std::invalid_argument(
+      "transfer smoothing '" + std::string(name)
+      + "' is unknown (allowed: particle, mean_h, kernel_average, m4prime)");
 }
 
 std::string_view to_string(TransferSmoothing smoothing) {
@@ -40,6 +42,8 @@ std::string_view to_string(TransferSmoothing smoothing) {
       return "mean_h";
     case TransferSmoothing::kernel_average:
       return "kernel_average";
+    case TransferSmoothing::m4prime:
+      return "m4prime";
   }
   return "unknown";
 }
@@ -63,6 +67,11 @@ std::string_view to_string(GatherCorrection correction) {
 void RegularizationOptions::validate() const {
   require_parameter(alpha_reset >= 0.0 && std::isfinite(alpha_reset),
                     "RegularizationOptions.alpha_reset", "finite and >= 0", alpha_reset);
+  if (smoothing == TransferSmoothing::m4prime && transfer != TransferKind::scatter) {
+    throw std::invalid_argument(
+        "RegularizationOptions.smoothing = m4prime needs transfer = scatter (allowed with "
+        "gather: particle, mean_h, kernel_average)");
+  }
 }
 
 namespace {
@@ -120,8 +129,12 @@ Regularized<Dim> regularize(const ParticleSet<Dim>& old, std::size_t n_real,
   std::vector<double> node_reach;
   if (options.smoothing != TransferSmoothing::particle) {
     node_reach.resize(nodes.size());
+    // M4' reaches 2 Delta_k along each axis: sqrt(d) 2 Delta_k at the corners.
+    const double m4_reach = 2.0 * std::sqrt(double(Dim)) / levels.eta;
     for (std::size_t k = 0; k < nodes.size(); ++k) {
-      node_reach[k] = support * levels.h(nodes.level[k]);
+      node_reach[k] =
+          (options.smoothing == TransferSmoothing::m4prime ? std::max(support, m4_reach) : support)
+          * levels.h(nodes.level[k]);
     }
   }
   const NodePairs pairs =
@@ -166,6 +179,7 @@ Regularized<Dim> regularize(const ParticleSet<Dim>& old, std::size_t n_real,
   report.pairs = pairs.pairs();
   report.nearest_node_fallbacks = fields.nearest_node_fallbacks;
   report.shepard_fallbacks = fields.shepard_fallbacks;
+  report.positive_kernel_fallbacks = fields.positive_kernel_fallbacks;
   report.clamped_energies = fields.clamped_energies;
   report.first_id = first_id;
   report.next_id = first_id + static_cast<std::int64_t>(kept);

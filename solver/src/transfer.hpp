@@ -2,6 +2,7 @@
 // The two transfer rules of a regularization (regularize.hpp documents them), as used by
 // regularize(): each returns the new fields at every node (m = 0 for a node that got nothing).
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -23,6 +24,7 @@ struct NodeFields {
   std::size_t nearest_node_fallbacks = 0;
   std::size_t shepard_fallbacks = 0;
   std::size_t clamped_energies = 0;
+  std::size_t positive_kernel_fallbacks = 0;
 
   void resize(std::size_t n) {
     m.assign(n, 0.0);
@@ -42,8 +44,25 @@ double transfer_kernel(TransferSmoothing smoothing, double r, double h_j, double
       return pair_kernel<K>(PairSmoothing::mean_h, r, h_j, h_k).w;
     case TransferSmoothing::kernel_average:
       return pair_kernel<K>(PairSmoothing::kernel_average, r, h_j, h_k).w;
+    case TransferSmoothing::m4prime:
+      break;  // a tensor product of the separation's components: m4prime_weight below
   }
   return 0.0;
+}
+
+// M4'(s), s >= 0 (regularize.hpp).
+inline double m4prime(double s) {
+  if (s < 1.0) return 1.0 - s * s * (2.5 - 1.5 * s);
+  if (s < 2.0) return 0.5 * (2.0 - s) * (2.0 - s) * (1.0 - s);
+  return 0.0;
+}
+
+// prod_a M4'(|d_a| / spacing) / spacing^d.
+template <int Dim>
+double m4prime_weight(const Vec<Dim>& d, double spacing) {
+  double w = 1.0;
+  for (int a = 0; a < Dim; ++a) w *= m4prime(std::abs(d[a]) / spacing) / spacing;
+  return w;
 }
 
 // by_particle: find_node_pairs rows for the old real particles [0, rows).

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <string>
 #include <utility>
 
 #include "regularization_test_util.hpp"
@@ -64,35 +65,43 @@ double relative(double a, double b) {
 }
 
 TEST(RegularizationRun, ScatterConservesThroughARunStep) {
-  const auto domain = test::uniform_domain<2>(FaceKind::periodic);
-  const LevelHierarchy levels{.h0 = 1.5 / 16.0, .eta = 1.5, .max_level = 1};
-  Simulation<2> sim(disordered_two_level(domain, levels, 7), domain, stepwise_scheme(1.5));
-  auto plan = plan_of<2>(levels, 1);
-  plan.regions.boxes.push_back({1, Vec<2>(0.5, 0.0), Vec<2>(1.0, 1.0)});
-  Regularizer<2> reg(plan, domain);
-  for (int step = 0; step < 3; ++step) {
-    sim.step(1.0);
-    const ConservedTotals<2> before = sim.totals();
-    ASSERT_EQ(reg.after_step(sim), TriggerReason::interval);
-    const ConservedTotals<2> after = sim.totals();
-    EXPECT_TRUE(close_rel(after.mass, before.mass, 1e-12, "mass through the remap"));
-    EXPECT_TRUE(close_rel(after.total(), before.total(), 1e-12, "total energy through the remap"));
-    const double scale = std::sqrt(2.0 * before.mass * before.total());
-    for (int k = 0; k < 2; ++k) {
-      EXPECT_TRUE(close_abs(after.momentum[k] / scale, before.momentum[k] / scale, 1e-12,
-                            "momentum through the remap / sqrt(2 M E)"));
+  // The SPH kernel and the M4' kernel (whose negative lobes trigger the positive fallback on
+  // this disordered set: counted below).
+  for (const auto smoothing : {TransferSmoothing::particle, TransferSmoothing::m4prime}) {
+    const auto domain = test::uniform_domain<2>(FaceKind::periodic);
+    const LevelHierarchy levels{.h0 = 1.5 / 16.0, .eta = 1.5, .max_level = 1};
+    Simulation<2> sim(disordered_two_level(domain, levels, 7), domain, stepwise_scheme(1.5));
+    auto plan = plan_of<2>(levels, 1);
+    plan.transfer.smoothing = smoothing;
+    plan.regions.boxes.push_back({1, Vec<2>(0.5, 0.0), Vec<2>(1.0, 1.0)});
+    Regularizer<2> reg(plan, domain);
+    for (int step = 0; step < 3; ++step) {
+      sim.step(1.0);
+      const ConservedTotals<2> before = sim.totals();
+      ASSERT_EQ(reg.after_step(sim), TriggerReason::interval);
+      const ConservedTotals<2> after = sim.totals();
+      EXPECT_TRUE(close_rel(after.mass, before.mass, 1e-12, "mass through the remap"));
+      EXPECT_TRUE(
+          close_rel(after.total(), before.total(), 1e-12, "total energy through the remap"));
+      const double scale = std::sqrt(2.0 * before.mass * before.total());
+      for (int k = 0; k < 2; ++k) {
+        EXPECT_TRUE(close_abs(after.momentum[k] / scale, before.momentum[k] / scale, 1e-12,
+                              "momentum through the remap / sqrt(2 M E)"));
+      }
     }
+    EXPECT_EQ(reg.summary().count, 3u);
+    EXPECT_EQ(sim.remaps(), 3u);
+    EXPECT_TRUE(close_abs(sim.remap_drift().mass, 0.0, 3e-12, "summed remap mass drift"));
+    EXPECT_TRUE(close_abs(sim.remap_drift().energy, 0.0, 3e-12, "summed remap energy drift"));
+    EXPECT_TRUE(close_abs(reg.summary().worst_drift.momentum.maxCoeff(), 0.0, 1e-12,
+                          "worst remap momentum drift"));
+    // Periodic box, symmetric pair forces: the integrator conserves mass and momentum exactly too.
+    EXPECT_TRUE(close_abs(sim.worst_errors().mass, 0.0, 1e-12, "integrator mass error"));
+    EXPECT_TRUE(close_abs(sim.worst_errors().momentum.maxCoeff(), 0.0, 1e-12,
+                          "integrator momentum error (mean_h and kernel_average forces)"));
+    std::printf("[scatter %s] positive-kernel fallbacks over 3 regularizations: %zu\n",
+                std::string(to_string(smoothing)).c_str(), reg.summary().positive_kernel_fallbacks);
   }
-  EXPECT_EQ(reg.summary().count, 3u);
-  EXPECT_EQ(sim.remaps(), 3u);
-  EXPECT_TRUE(close_abs(sim.remap_drift().mass, 0.0, 3e-12, "summed remap mass drift"));
-  EXPECT_TRUE(close_abs(sim.remap_drift().energy, 0.0, 3e-12, "summed remap energy drift"));
-  EXPECT_TRUE(close_abs(reg.summary().worst_drift.momentum.maxCoeff(), 0.0, 1e-12,
-                        "worst remap momentum drift"));
-  // Periodic box, symmetric pair forces: the integrator conserves mass and momentum exactly too.
-  EXPECT_TRUE(close_abs(sim.worst_errors().mass, 0.0, 1e-12, "integrator mass error"));
-  EXPECT_TRUE(close_abs(sim.worst_errors().momentum.maxCoeff(), 0.0, 1e-12,
-                        "integrator momentum error (mean_h and kernel_average forces)"));
 }
 
 // The uncorrected gather changes the mass by the lattice-sum error; the run books it as remap
@@ -129,38 +138,42 @@ TEST(RegularizationRun, OnTheLatticeNothingChangesWallsIncluded) {
   const auto domain = WallSpec<2>::with_axes(Vec<2>::Zero(), Vec<2>(1.0, 0.75),
                                              {FaceKind::wall, FaceKind::periodic});
   for (const double eta : {1.2, 1.5}) {
-    const LevelHierarchy levels{.h0 = eta / 16.0, .eta = eta, .max_level = 0};
-    auto p = test::particles_on_nodes(make_level_nodes<2>(make_level_grid(domain.box, levels), {}),
-                                      levels, 1.3);
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      p.v[i] = Vec<2>(0.0, 0.35);  // along the wall: a uniform state the walls keep
-      p.u[i] = 2.5;
+    for (const auto smoothing : {TransferSmoothing::particle, TransferSmoothing::m4prime}) {
+      const LevelHierarchy levels{.h0 = eta / 16.0, .eta = eta, .max_level = 0};
+      auto p = test::particles_on_nodes(
+          make_level_nodes<2>(make_level_grid(domain.box, levels), {}), levels, 1.3);
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        p.v[i] = Vec<2>(0.0, 0.35);  // along the wall: a uniform state the walls keep
+        p.u[i] = 2.5;
+      }
+      Simulation<2> sim(std::move(p), domain, stepwise_scheme(eta));
+      std::map<std::pair<long, long>, std::size_t> old_at;
+      const ParticleSet<2> old = sim.particles();
+      const double d = levels.spacing(0);
+      for (std::size_t i = 0; i < sim.n_real(); ++i) old_at[key_of(old.x[i], d)] = i;
+      auto plan = plan_of<2>(levels, 1);
+      plan.transfer.smoothing = smoothing;
+      Regularizer<2> reg(plan, domain);
+      reg.regularize_now(sim);
+      ASSERT_EQ(sim.n_real(), old_at.size());
+      double dx = 0, dm = 0, dv = 0, du = 0, drho = 0;
+      const auto& q = sim.particles();
+      for (std::size_t i = 0; i < sim.n_real(); ++i) {
+        const auto it = old_at.find(key_of(q.x[i], d));
+        ASSERT_NE(it, old_at.end());
+        const std::size_t j = it->second;
+        dx = std::max(dx, (q.x[i] - old.x[j]).norm() / d);
+        dm = std::max(dm, relative<2>(q.m[i], old.m[j]));
+        dv = std::max(dv, (q.v[i] - old.v[j]).norm());
+        du = std::max(du, relative<2>(q.u[i], old.u[j]));
+        drho = std::max(drho, relative<2>(q.rho[i], old.rho[j]));
+      }
+      EXPECT_TRUE(close_abs(dx, 0.0, 1e-12, "position change / Delta"));
+      EXPECT_TRUE(close_abs(dm, 0.0, 1e-12, "relative mass change"));
+      EXPECT_TRUE(close_abs(dv, 0.0, 1e-12, "velocity change"));
+      EXPECT_TRUE(close_abs(du, 0.0, 1e-12, "relative energy change"));
+      EXPECT_TRUE(close_abs(drho, 0.0, 1e-12, "relative change of the summation density"));
     }
-    Simulation<2> sim(std::move(p), domain, stepwise_scheme(eta));
-    std::map<std::pair<long, long>, std::size_t> old_at;
-    const ParticleSet<2> old = sim.particles();
-    const double d = levels.spacing(0);
-    for (std::size_t i = 0; i < sim.n_real(); ++i) old_at[key_of(old.x[i], d)] = i;
-    Regularizer<2> reg(plan_of<2>(levels, 1), domain);
-    reg.regularize_now(sim);
-    ASSERT_EQ(sim.n_real(), old_at.size());
-    double dx = 0, dm = 0, dv = 0, du = 0, drho = 0;
-    const auto& q = sim.particles();
-    for (std::size_t i = 0; i < sim.n_real(); ++i) {
-      const auto it = old_at.find(key_of(q.x[i], d));
-      ASSERT_NE(it, old_at.end());
-      const std::size_t j = it->second;
-      dx = std::max(dx, (q.x[i] - old.x[j]).norm() / d);
-      dm = std::max(dm, relative<2>(q.m[i], old.m[j]));
-      dv = std::max(dv, (q.v[i] - old.v[j]).norm());
-      du = std::max(du, relative<2>(q.u[i], old.u[j]));
-      drho = std::max(drho, relative<2>(q.rho[i], old.rho[j]));
-    }
-    EXPECT_TRUE(close_abs(dx, 0.0, 1e-12, "position change / Delta"));
-    EXPECT_TRUE(close_abs(dm, 0.0, 1e-12, "relative mass change"));
-    EXPECT_TRUE(close_abs(dv, 0.0, 1e-12, "velocity change"));
-    EXPECT_TRUE(close_abs(du, 0.0, 1e-12, "relative energy change"));
-    EXPECT_TRUE(close_abs(drho, 0.0, 1e-12, "relative change of the summation density"));
   }
 }
 

@@ -59,8 +59,11 @@ TEST(Scheme, ValidateNamesTheParameterAndItsRange) {
 }
 
 TEST(Scheme, EnumNamesRoundTripAndUnknownNamesListTheAllowedOnes) {
-  for (auto m : {SmoothingMode::fixed, SmoothingMode::adaptive}) {
+  for (auto m : {SmoothingMode::fixed, SmoothingMode::adaptive, SmoothingMode::stepwise}) {
     EXPECT_EQ(parse_smoothing_mode(to_string(m)), m);
+  }
+  for (auto k : {PairKernel::own, PairKernel::mean_h, PairKernel::kernel_average}) {
+    EXPECT_EQ(parse_pair_kernel(to_string(k)), k);
   }
   for (auto m : {MomentumForm::grad_h, MomentumForm::monaghan92}) {
     EXPECT_EQ(parse_momentum_form(to_string(m)), m);
@@ -79,7 +82,8 @@ TEST(Scheme, EnumNamesRoundTripAndUnknownNamesListTheAllowedOnes) {
     EXPECT_NE(std::string(e.what()).find("morris_monaghan"), std::string::npos) << e.what();
   }
   EXPECT_THROW(parse_momentum_form("gradh"), std::invalid_argument);
-  EXPECT_THROW(parse_smoothing_mode("stepwise"), std::invalid_argument);  // not yet
+  EXPECT_THROW(parse_smoothing_mode("levels"), std::invalid_argument);
+  EXPECT_THROW(parse_pair_kernel("mean"), std::invalid_argument);
   EXPECT_THROW(parse_viscosity_form(""), std::invalid_argument);
 }
 
@@ -87,7 +91,8 @@ TEST(Scheme, EveryParameterIsListedAndReadsBack) {
   Scheme s;
   s.name = "variant b";
   s.eta = 1.5;
-  s.smoothing = SmoothingMode::fixed;
+  s.smoothing = SmoothingMode::stepwise;
+  s.pair_kernel = PairKernel::mean_h;
   s.h_tolerance = 1e-8;
   s.h_max_iterations = 30;
   s.momentum = MomentumForm::monaghan92;
@@ -106,7 +111,7 @@ TEST(Scheme, EveryParameterIsListedAndReadsBack) {
   s.cfl = 0.2;
   s.force_factor = 0.3;
   const auto listed = parameters(s);
-  EXPECT_EQ(listed.size(), 22u);  // 21 fields + "reference"
+  EXPECT_EQ(listed.size(), 23u);  // 22 fields + "reference"
   Scheme back;
   for (const auto& [key, value] : listed) {
     if (key != "reference") set_parameter(back, key, value);
@@ -127,6 +132,11 @@ TEST(Scheme, SetParameterRejectsUnknownKeysAndBadValues) {
   EXPECT_THROW(set_parameter(s, "reference", "x"), std::invalid_argument);
   set_parameter(s, "cfl", "0.25");
   EXPECT_EQ(s.cfl, 0.25);
+  Scheme pair;  // a symmetric pair kernel needs the stepwise mode (h not solved with rho)
+  pair.pair_kernel = PairKernel::kernel_average;
+  EXPECT_THROW(pair.validate(), std::invalid_argument);
+  pair.smoothing = SmoothingMode::stepwise;
+  EXPECT_NO_THROW(pair.validate());
 }
 
 TEST(EquationOfState, IdealGasPressureAndSoundSpeed) {

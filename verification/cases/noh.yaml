@@ -26,3 +26,5 @@ Metrics:
   r_window: [0.0, 0.3]   # the outer edge is untreated: only r < 1 - 0.6 - 2h is valid at t = 0.6
   origin_window_h: 3     # wall heating: norms leave out r < 3h
   jump_window_h: 0
+Regularization:
+  start: transfer        # RSPH variants: the initial state onto the lattice by the transfer (nearest-particle sampling would misplace the unresolved central state)

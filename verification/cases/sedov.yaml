@@ -28,3 +28,5 @@ Metrics:
   r_window: [0.0, 0.45]
   origin_window_h: 0
   jump_window_h: 0
+Regularization:
+  start: transfer        # RSPH variants: the initial state onto the lattice by the transfer (nearest-particle sampling would misplace the unresolved central state)

@@ -27,8 +27,8 @@ std::optional<sv::RegularizationPlan<Dim>> read_regularization(ParameterSet& p,
   plan.transfer.kernel = kernel;
   plan.transfer.transfer =
       sv::parse_transfer_kind(p.choice(kReg, "transfer", {"scatter", "gather"}, "scatter"));
-  plan.transfer.smoothing = sv::parse_transfer_smoothing(
-      p.choice(kReg, "transfer_kernel", {"particle", "mean_h", "kernel_average"}, "particle"));
+  plan.transfer.smoothing = sv::parse_transfer_smoothing(p.choice(
+      kReg, "transfer_kernel", {"particle", "mean_h", "kernel_average", "m4prime"}, "particle"));
   plan.transfer.gather_correction = sv::parse_gather_correction(
       p.choice(kReg, "gather_correction", {"none", "shepard", "linear"}, "linear"));
   plan.transfer.alpha_rule =

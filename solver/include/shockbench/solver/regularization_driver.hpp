@@ -62,7 +62,7 @@ struct RegularizationSummary {
   std::size_t by_interval = 0, by_displacement = 0, by_unity_error = 0;
   ConservationErrors<Dim> worst_drift;  // largest |relative change| of one regularization
   std::size_t last_particles = 0;       // particles after the last one
-  std::size_t nearest_node_fallbacks = 0, empty_nodes = 0;
+  std::size_t nearest_node_fallbacks = 0, empty_nodes = 0, positive_kernel_fallbacks = 0;
   double last_displacement = 0.0;  // the measure at the last check (0 if not measured)
   double last_unity_error = 0.0;
 };

@@ -41,9 +41,18 @@
 // The kernel W_kj of either rule (TransferSmoothing): the old particle's, W(y_k - x_j, h_j), as
 // METHOD.md sec. 3.3 writes it (default); or a symmetric pair kernel of level_pair.hpp with the
 // node's h_k, W((h_j + h_k)/2) or [W(h_j) + W(h_k)]/2, the kernels of the hydro pair loops. They
-// differ only where old and new levels differ: at a level jump the own-h scatter changes a
-// uniform state on the lattice by up to 18-20% in mass, the pair kernels by 3-5% (2D, cubic,
-// eta 1.2-2; regularize_on_lattice_test). The pair search reaches support * max(h_j, h_k).
+// differ only where old and new levels differ. m4prime (scatter only): the interpolating
+// remeshing kernel of Monaghan 1985 / Koumoutsakos (Chaniotis, Poulikakos & Koumoutsakos 2002,
+// "Remeshed SPH", METHOD.md sec. 3.3), a tensor product over the axes at the node's spacing
+// Delta_k: W_kj = prod_a M4'(|y_k,a - x_j,a| / Delta_k) / Delta_k^d,
+//   M4'(s) = 1 - 5/2 s^2 + 3/2 s^3 (s < 1), (2 - s)^2 (1 - s) / 2 (1 <= s < 2), 0 beyond;
+// it reproduces polynomials to second degree on a lattice and is the identity for particles on
+// the nodes, so a field already on the lattice is not filtered (the SPH kernels smooth it at
+// every regularization); its negative lobes can undershoot at jumps: where a node would get
+// m < 0 or u < 0 the old particles reaching it spread by the SPH kernel instead (counted). At a
+// level jump the own-h scatter changes a uniform state on the lattice by up to 18-20% in mass, the
+// pair kernels by 3-5% (2D, cubic, eta 1.2-2; regularize_on_lattice_test). The pair search reaches
+// support * max(h_j, h_k).
 //
 // Both: x_k = y_k, level_k from the node, h_k = h_0 2^-level, Omega = 1, fresh ids
 // first_id, first_id + 1, ... in node order; alpha interpolated like u (mass-weighted) or reset;
@@ -82,7 +91,7 @@ enum class GatherCorrection { none, shepard, linear };
 enum class GatherVariables { conservative, primitive };
 enum class AlphaRule { interpolate, reset };
 enum class DensityRule { mass_over_volume, leave_for_summation };
-enum class TransferSmoothing { particle, mean_h, kernel_average };
+enum class TransferSmoothing { particle, mean_h, kernel_average, m4prime };
 
 // Each accepts the enumerator names as written above; throws std::invalid_argument naming them.
 TransferKind parse_transfer_kind(std::string_view name);
@@ -114,14 +123,16 @@ struct RegularizationReport {
   ConservedTotals<Dim> after;     // of the new particles
   ConservationErrors<Dim> drift;  // conservation_errors(before, after): relative, signed
   std::size_t old_particles = 0;
-  std::size_t nodes = 0;                   // lattice nodes offered
-  std::size_t new_particles = 0;           // nodes kept (nodes - empty_nodes)
-  std::size_t empty_nodes = 0;             // nodes that received no mass, dropped
-  std::size_t pairs = 0;                   // (old particle, node, image) pairs within reach
-  std::size_t nearest_node_fallbacks = 0;  // scatter: old particles with no node in reach
-  std::size_t shepard_fallbacks = 0;       // gather, linear: nodes that fell back to shepard
-  std::size_t clamped_energies = 0;        // gather: nodes whose u < 0 was set to 0
-  std::int64_t first_id = 0;               // ids of the new particles: [first_id, next_id)
+  std::size_t nodes = 0;                      // lattice nodes offered
+  std::size_t new_particles = 0;              // nodes kept (nodes - empty_nodes)
+  std::size_t empty_nodes = 0;                // nodes that received no mass, dropped
+  std::size_t pairs = 0;                      // (old particle, node, image) pairs within reach
+  std::size_t nearest_node_fallbacks = 0;     // scatter: old particles with no node in reach
+  std::size_t shepard_fallbacks = 0;          // gather, linear: nodes that fell back to shepard
+  std::size_t positive_kernel_fallbacks = 0;  // scatter, m4prime: old particles spread by the
+                                              // SPH kernel to keep m > 0 and u >= 0
+  std::size_t clamped_energies = 0;           // gather: nodes whose u < 0 was set to 0
+  std::int64_t first_id = 0;                  // ids of the new particles: [first_id, next_id)
   std::int64_t next_id = 0;
 };
 

@@ -8,7 +8,7 @@
 //   max_displacement [0]        delta: also when max |x - x_lattice| / Delta > delta (0: off)
 //   max_unity_error [0]         also when max |sum V W - 1| exceeds it (0: off)
 //   transfer [scatter]          scatter | gather
-//   transfer_kernel [particle]  particle | mean_h | kernel_average (TransferSmoothing)
+//   transfer_kernel [particle]  particle | mean_h | kernel_average | m4prime (TransferSmoothing)
 //   gather_correction [linear]  none | shepard | linear
 //   alpha_rule [interpolate]    interpolate | reset (alpha of the new particles)
 //   levels [0]                  K: levels 0 ... K, h_k = h_0 2^-k
