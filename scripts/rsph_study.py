@@ -7,7 +7,8 @@ Runs `shockbench run` one at a time, single-threaded (measurements), reads each 
   python3 scripts/rsph_study.py ladder --bin build/release/bin/shockbench --out out/rsph
       Sod 1D L1(rho) over the resolution ladder for standard and rsph, fitted orders.
   python3 scripts/rsph_study.py nreg --bin ... --out out/rsph [--resolution 400]
-      Sod 1D L1(rho) and contact width against N_reg = 1, 2, 5, 10, 20 (variant rsph).
+      Sod 1D L1(rho) and contact width against N_reg = 1, 2, 5, 10, 20 (variant rsph, with the
+      M4' and the SPH-kernel transfer).
   python3 scripts/rsph_study.py sedov --bin ... --out out/rsph [--resolutions 64 128]
       Sedov 2D L1(rho) against particle count and wall time: rsph-levels, rsph, standard.
 
@@ -125,32 +126,37 @@ def ladder(args):
 
 def nreg(args):
     res = args.resolution
-    out = {"resolution": res, "N_reg": [], "L1_rho": [], "contact_width": [], "wall_s": []}
-    for n in (1, 2, 5, 10, 20):
-        r = run(args.bin, "sod", 1, "rsph", res, args.out, sets=[f"Regularization:interval={n}"],
-                tag=f"nreg{n}")
-        # the last snapshot is always written
-        w = contact_width(r["folder"], 0.2)
-        out["N_reg"].append(n)
-        out["L1_rho"].append(r["L1_rho"])
-        out["contact_width"].append(w)
-        out["wall_s"].append(r["wall_s"])
+    out = {"resolution": res}
+    for kernel in ("m4prime", "particle"):
+        d = {"N_reg": [], "L1_rho": [], "contact_width": [], "wall_s": []}
+        for n in (1, 2, 5, 10, 20):
+            r = run(args.bin, "sod", 1, "rsph", res, args.out,
+                    sets=[f"Regularization:interval={n}", f"Regularization:transfer_kernel={kernel}"],
+                    tag=f"nreg-{kernel}-{n}")
+            d["N_reg"].append(n)
+            d["L1_rho"].append(r["L1_rho"])
+            d["contact_width"].append(contact_width(r["folder"], 0.2))  # last snapshot: always
+            d["wall_s"].append(r["wall_s"])
+        out[kernel] = d
     std = run(args.bin, "sod", 1, "standard", res, args.out, tag="nreg-standard")
     out["standard"] = {"L1_rho": std["L1_rho"], "contact_width": contact_width(std["folder"], 0.2),
                        "wall_s": std["wall_s"]}
     fig, ax = plt.subplots(1, 2, figsize=(9, 3.8))
-    ax[0].semilogx(out["N_reg"], out["L1_rho"], "o-", label="rsph")
-    ax[0].axhline(out["standard"]["L1_rho"], color="k", ls="--", label="standard")
+    for kernel, style in (("m4prime", "o-"), ("particle", "s--")):
+        d = out[kernel]
+        ax[0].semilogx(d["N_reg"], d["L1_rho"], style, label=f"rsph, {kernel} transfer")
+        ax[1].semilogx(d["N_reg"], np.array(d["contact_width"]) * res, style,
+                       label=f"rsph, {kernel} transfer")
+    ax[0].axhline(out["standard"]["L1_rho"], color="k", ls=":", label="standard")
+    ax[1].axhline(out["standard"]["contact_width"] * res, color="k", ls=":", label="standard")
     ax[0].set_xlabel("N_reg")
     ax[0].set_ylabel("L1(rho)")
-    ax[1].semilogx(out["N_reg"], np.array(out["contact_width"]) * res, "o-", label="rsph")
-    ax[1].axhline(out["standard"]["contact_width"] * res, color="k", ls="--", label="standard")
     ax[1].set_xlabel("N_reg")
-    ax[1].set_ylabel("contact width (10-90%) / (1/resolution)")
+    ax[1].set_ylabel("contact width (10-90%) x resolution")
     for a in ax:
-        a.legend()
+        a.legend(fontsize=8)
         a.grid(True, which="both", alpha=0.3)
-    fig.suptitle(f"Sod 1D, resolution {res}, t = 0.2")
+    fig.suptitle(f"Sod 1D, resolution {res:g}, t = 0.2")
     fig.tight_layout()
     fig.savefig(pathlib.Path(args.out) / "sod1d_nreg.png", dpi=120)
     return out
@@ -160,6 +166,10 @@ def sedov(args):
     out = {}
     for v in ("standard", "rsph", "rsph-levels"):
         rows = [run(args.bin, "sedov", 2, v, n, args.out, tag="sedov") for n in args.resolutions]
+        for r in rows:
+            if r["status"] == "ok":
+                m = json.loads((pathlib.Path(r["folder"]) / "metrics.json").read_text())
+                r["shock_radius_error"] = m.get("shock_radius_error")
         out[v] = rows
     fig, ax = plt.subplots(1, 2, figsize=(9, 3.8))
     for v, rows in out.items():
