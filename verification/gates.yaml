@@ -82,3 +82,47 @@
   metric: mass
   max: 0.0
   reason: "particle masses never change: mass is exact"
+
+# Regularized SPH (variant rsph: one level, M4' scatter every 5 steps). Measured 2026-12-14 on
+# the 2-core machine; the ladder costs ~4 s of one core.
+- id: sod-1d-rsph-density-L1-800
+  case: sod
+  dim: 1
+  variant: rsph
+  resolution: 800
+  quantity: norm
+  field: rho
+  norm: L1
+  max: 4.2e-3
+  reason: "measured 3.47e-3 at 800 (standard: 4.16e-3), margin 20%"
+
+- id: sod-1d-rsph-density-L1-order
+  case: sod
+  dim: 1
+  variant: rsph
+  ladder: [100, 200, 400, 800, 1600]
+  quantity: order
+  field: rho
+  norm: L1
+  min: 0.3
+  reason: "NOT first order: measured 0.386 over 100-1600 (pair rates 0.73, 0.46, 0.22, 0.18; a floor near 3e-3 that N_reg 1-20 does not move); a guard against getting worse, margin 0.086"
+
+- id: sod-1d-rsph-momentum-balance
+  case: sod
+  dim: 1
+  variant: rsph
+  resolution: 400
+  quantity: conservation
+  metric: momentum
+  max: 1.0e-12
+  reason: "P - P0 - wall impulse of the integrator, the remaps booked apart; measured 1.8e-16"
+
+- id: sod-1d-rsph-mass
+  case: sod
+  dim: 1
+  variant: rsph
+  resolution: 400
+  quantity: conservation
+  metric: mass
+  max: 1.0e-14
+  reason: "the integrator never changes masses and the scatter's own drift (2e-16) is booked apart; measured 0"
