@@ -57,7 +57,10 @@ std::optional<sv::RegularizationPlan<Dim>> read_regularization(ParameterSet& p,
   }
 
   plan.refine = p.flag(kReg, "refine", false);
-  if (plan.refine) {
+  if (!plan.refine) {
+    // A variant's refinement settings stay allowed when a case or --set turns refinement off.
+    for (const char* key : {"refine_field", "r_up", "r_down", "buffer"}) p.allow(kReg, key);
+  } else {
     const std::string field =
         p.choice(kReg, "refine_field", {"density", "pressure", "both"}, "both");
     plan.refine_on_both = field == "both";
