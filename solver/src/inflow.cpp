@@ -125,6 +125,11 @@ std::int64_t InflowBuffer<Dim>::next_id() const {
 }
 
 template <int Dim>
+bool InflowBuffer<Dim>::row_ready() const {
+  return !(sign_ * (position_of(first_row_) - face_) < 0.0);
+}
+
+template <int Dim>
 std::size_t InflowBuffer<Dim>::size() const {
   return static_cast<std::size_t>(particles_before(end_row_) - particles_before(first_row_));
 }

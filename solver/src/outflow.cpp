@@ -64,19 +64,15 @@ std::size_t OutflowBoundary<Dim>::make_ghosts(ParticleSet<Dim>& particles, std::
     throw std::invalid_argument("outflow ghosts: n_real exceeds the particle count");
   }
   const double L = layer(reach);
-  for (std::size_t i = 0; i < n_real; ++i) {  // check first: a throw leaves the block as it was
-    if (beyond(particles.x[i])) {
-      throw std::invalid_argument("outflow ghosts: particle id " + std::to_string(particles.id[i])
-                                  + " lies beyond the deletion plane (call remove first)");
-    }
-  }
   shift_ = sign_ * L;
   parent_.clear();
   const int axis = spec_.axis;
   for (std::size_t i = 0; i < n_real; ++i) {
     // Strictly inside L: a parent at exactly L would land on a real particle at the plane.
-    const double distance = sign_ * (exit_ - particles.x[i][axis]);  // >= 0
-    if (distance < L) parent_.push_back(i);
+    // A particle beyond the plane (it crossed during a step; the next remove() takes it) is no
+    // parent: its copy would land among the layer's own.
+    const double distance = sign_ * (exit_ - particles.x[i][axis]);
+    if (distance >= 0.0 && distance < L) parent_.push_back(i);
   }
   offset_ = particles.size();
   particles.resize(offset_ + parent_.size());

@@ -4,6 +4,7 @@
 #include <string>
 
 #include <shockbench/solver/boundary_crossings.hpp>
+#include <shockbench/solver/corner_fix.hpp>
 #include <shockbench/solver/equation_of_state.hpp>
 #include <shockbench/solver/simulation.hpp>
 #include <shockbench/solver/switches.hpp>
@@ -30,20 +31,21 @@ double largest_h(const ParticleSet<Dim>& p, std::size_t n) {
 }  // namespace
 
 template <int Dim>
-Simulation<Dim>::Simulation(ParticleSet<Dim> particles, WallSpec<Dim> boundary, Scheme scheme,
+Simulation<Dim>::Simulation(ParticleSet<Dim> particles, BoundarySpec<Dim> boundary, Scheme scheme,
                             SimulationOptions options)
     : particles_(std::move(particles)),
       n_real_(particles_.size()),
-      boundary_(std::move(boundary)),
+      spec_(std::move(boundary)),
       scheme_(std::move(scheme)),
       options_(options),
       support_(support_of(scheme_.kernel)),
       cells_(support_of(scheme_.kernel), options.skin) {
   scheme_.validate();
-  boundary_.validate();
+  spec_.validate();
   particles_.check_consistent();
   if (n_real_ == 0) throw std::invalid_argument("simulation: no particles");
   if (!(options_.skin >= 0)) throw std::invalid_argument("simulation: skin must be >= 0");
+  open_blocks(0.0, 0);
   initialise_switches(particles_, n_real_, scheme_);
   StepReport report;
   evaluate(0.0, report);
@@ -51,12 +53,12 @@ Simulation<Dim>::Simulation(ParticleSet<Dim> particles, WallSpec<Dim> boundary, 
 }
 
 template <int Dim>
-Simulation<Dim>::Simulation(ParticleSet<Dim> particles, WallSpec<Dim> boundary, Scheme scheme,
+Simulation<Dim>::Simulation(ParticleSet<Dim> particles, BoundarySpec<Dim> boundary, Scheme scheme,
                             SimulationOptions options, RunState state,
                             ConservedTotals<Dim> initial_totals)
     : particles_(std::move(particles)),
       n_real_(particles_.size()),
-      boundary_(std::move(boundary)),
+      spec_(std::move(boundary)),
       scheme_(std::move(scheme)),
       options_(options),
       state_(state),
@@ -64,17 +66,74 @@ Simulation<Dim>::Simulation(ParticleSet<Dim> particles, WallSpec<Dim> boundary, 
       cells_(support_of(scheme_.kernel), options.skin),
       initial_(initial_totals) {
   scheme_.validate();
-  boundary_.validate();
+  spec_.validate();
   particles_.check_consistent();
   if (n_real_ == 0) throw std::invalid_argument("simulation: no particles");
   if (!(state_.dt_next > 0)) throw std::invalid_argument("restart: dt_next must be > 0");
+  open_blocks(state_.time, state_.inflow_rows_joined);
+  eval_time_ = state_.time;
   for (int k = 0; k < Dim; ++k) impulse_[k] = state_.boundary_impulse[k];
   force_rebuild_ = true;
 }
 
 template <int Dim>
+void Simulation<Dim>::open_blocks(double time, std::int64_t rows_joined) {
+  box_offset_ = n_real_;
+  if (spec_.inflow) {
+    InflowSpec<Dim> in = *spec_.inflow;
+    in.start_time = time;
+    in.rows_joined = rows_joined;
+    buffer_.emplace(in);
+  }
+  for (const auto& o : spec_.outflows) outflows_.emplace_back(o);
+}
+
+template <int Dim>
+bool Simulation<Dim>::blocks_in_place() const {
+  return box_offset_ >= n_real_ && particles_.size() == box_offset_ + ghosts_.size();
+}
+
+template <int Dim>
+void Simulation<Dim>::make_boundary_blocks(StepReport& report) {
+  // Ghosts reach as far as the lists do, so none is missing until the next rebuild.
+  const double reach = support_ * (1.0 + options_.skin) * largest_h(particles_, n_real_);
+  report.ghosts = 0;
+  if (spec_.extended()) {
+    if (buffer_) {
+      buffer_->set_time(eval_time_);
+      buffer_->append(particles_);
+    }
+    if constexpr (Dim == 2) {
+      if (!spec_.bodies.empty()) {
+        report.ghosts += polygon_ghosts_.make(particles_, particles_.size(), spec_.bodies, reach);
+      }
+    }
+    for (auto& o : outflows_) report.ghosts += o.make_ghosts(particles_, n_real_, reach);
+  }
+  box_offset_ = particles_.size();
+  if (spec_.walls.has_walls()) {
+    report.ghosts += ghosts_.make(particles_, box_offset_, spec_.walls, reach);
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::update_boundary_blocks() {
+  if (spec_.extended()) {
+    if (buffer_) {
+      buffer_->set_time(eval_time_);
+      buffer_->update(particles_);
+    }
+    if constexpr (Dim == 2) {
+      if (!spec_.bodies.empty()) polygon_ghosts_.update(particles_);
+    }
+    for (const auto& o : outflows_) o.update(particles_);
+  }
+  if (ghosts_.size() > 0) ghosts_.update(particles_, box_offset_);
+}
+
+template <int Dim>
 void Simulation<Dim>::rebuild(StepReport& report) {
-  const Box<Dim>& box = boundary_.box;
+  const Box<Dim>& box = spec_.walls.box;
   particles_.resize(n_real_);  // drop the ghosts; they are made anew below
   wrap_periodic(particles_, n_real_, box);
   // Sort the real particles by cell (locality), so that ghosts, made in parent order, follow.
@@ -86,12 +145,7 @@ void Simulation<Dim>::rebuild(StepReport& report) {
   }
   if (u0_.size() == n_real_) permute_like(u0_, order);
   cells_.sort_by_cell(particles_);
-  report.ghosts = 0;
-  if (boundary_.has_walls()) {
-    // Ghosts reach as far as the lists do, so none is missing until the next rebuild.
-    const double reach = support_ * (1.0 + options_.skin) * largest_h(particles_, n_real_);
-    report.ghosts = ghosts_.make(particles_, n_real_, boundary_, reach);
-  }
+  make_boundary_blocks(report);
   cells_.build(particles_, box);
   cells_.neighbours(list_);
   x_at_build_.assign(particles_.x.begin(), particles_.x.end());
@@ -102,16 +156,85 @@ void Simulation<Dim>::rebuild(StepReport& report) {
 }
 
 template <int Dim>
+void Simulation<Dim>::transfer(StepReport& report) {
+  // Only when something crosses: removing or joining erases the boundary blocks.
+  bool due = false;
+  if (buffer_) {
+    buffer_->set_time(state_.time);
+    due = buffer_->row_ready();
+  }
+  for (const auto& o : outflows_) {
+    for (std::size_t i = 0; i < n_real_ && !due; ++i) due = o.is_beyond(particles_.x[i]);
+  }
+  if (!due) return;
+  BoundaryFlux<Dim> in, out;
+  for (auto& o : outflows_) {
+    const BoundaryFlux<Dim> f = o.remove(particles_, n_real_);
+    n_real_ -= f.particles;
+    out.particles += f.particles;
+    out.totals.mass += f.totals.mass;
+    out.totals.momentum += f.totals.momentum;
+    out.totals.kinetic += f.totals.kinetic;
+    out.totals.thermal += f.totals.thermal;
+  }
+  particles_.resize(n_real_);
+  if (buffer_) {
+    buffer_->set_time(state_.time);
+    in = buffer_->refill(particles_, n_real_);
+    n_real_ += in.particles;
+    state_.inflow_rows_joined = buffer_->rows_joined();
+  }
+  if (n_real_ == 0) throw std::runtime_error("simulation: every particle left the domain");
+  state_.net_mass += in.totals.mass - out.totals.mass;
+  state_.net_kinetic += in.totals.kinetic - out.totals.kinetic;
+  state_.net_thermal += in.totals.thermal - out.totals.thermal;
+  for (int k = 0; k < Dim; ++k) {
+    state_.net_momentum[k] += in.totals.momentum[k] - out.totals.momentum[k];
+  }
+  joined_ += in.particles;
+  removed_ += out.particles;
+  report.joined = in.particles;
+  report.removed = out.particles;
+  box_offset_ = n_real_;
+  force_rebuild_ = true;
+}
+
+template <int Dim>
+void Simulation<Dim>::corner_fix(StepReport& report) {
+  const CornerSwitch<Dim>& c = spec_.corner_fix;
+  if (!c.options.enabled) return;
+  const ConservedTotals<Dim> before = totals();
+  for (const auto& corner : c.corners) {
+    report.corner_resets +=
+        apply_corner_fix(particles_, n_real_, corner, c.reference_entropy, scheme_.gamma, c.options)
+            .reset;
+  }
+  const ConservedTotals<Dim> after = totals();
+  const double change = after.total() - before.total();
+  corner_energy_ += change;
+  state_.boundary_work += change;
+}
+
+template <int Dim>
+double Simulation<Dim>::boundary_power(const std::vector<Vec<Dim>>* velocities) const {
+  double power = 0.0;
+  const auto& p = particles_;
+  for (std::size_t i = 0; i < n_real_; ++i) {
+    const Vec<Dim>& v = velocities ? (*velocities)[i] : p.v[i];
+    power += p.m[i] * (v.dot(p.a[i]) + p.dudt[i]);
+  }
+  return power;
+}
+
+template <int Dim>
 void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
-  const Box<Dim>& box = boundary_.box;
+  const Box<Dim>& box = spec_.walls.box;
   // A bad value must be reported with its particle, not as a failure of the neighbour search.
   check_finite_and_positive(particles_, n_real_, state_.step, state_.time);
-  if (boundary_.has_walls() && ghosts_.size() > 0
-      && particles_.size() == n_real_ + ghosts_.size()) {
-    ghosts_.update(particles_, n_real_);  // ghosts follow their parents' drift
+  if (!force_rebuild_ && blocks_in_place()) {
+    update_boundary_blocks();  // ghosts follow their parents' drift, the buffer its clock
   }
-  if (force_rebuild_ || particles_.size() != n_real_ + ghosts_.size()
-      || cells_.needs_rebuild(particles_)) {
+  if (force_rebuild_ || !blocks_in_place() || cells_.needs_rebuild(particles_)) {
     rebuild(report);
   }
 
@@ -141,10 +264,7 @@ void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
     // Rebuild without sorting (the indices to redo must stay valid), with the enlarged h.
     const std::vector<std::uint32_t> redo = density.out_of_reach;
     particles_.resize(n_real_);
-    if (boundary_.has_walls()) {
-      const double reach = support_ * (1.0 + options_.skin) * largest_h(particles_, n_real_);
-      report.ghosts = ghosts_.make(particles_, n_real_, boundary_, reach);
-    }
+    make_boundary_blocks(report);
     cells_.build(particles_, box);
     cells_.neighbours(list_);
     x_at_build_.assign(particles_.x.begin(), particles_.x.end());
@@ -158,8 +278,9 @@ void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
   }
 
   apply_equation_of_state(particles_, IdealGas{scheme_.gamma}, 0, n_real_);
+  corner_fix(report);
   update_switches(particles_, n_real_, dt_since_previous, scheme_);
-  if (ghosts_.size() > 0) ghosts_.update(particles_, n_real_);
+  if (spec_.extended() || ghosts_.size() > 0) update_boundary_blocks();
   compute_forces(particles_, n_real_, list_, box, scheme_, force_work_);
   const TimeStep ts = time_step(particles_, n_real_, force_work_.v_sig, scheme_);
   if (!(ts.dt > 0) || !std::isfinite(ts.dt)) {
@@ -174,6 +295,16 @@ void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
 }
 
 template <int Dim>
+std::size_t Simulation<Dim>::reflect_all(StepReport* report) {
+  std::size_t count = reflect_at_walls(particles_, n_real_, spec_.walls);
+  if constexpr (Dim == 2) {
+    if (!spec_.bodies.empty()) count += reflect_out_of_bodies(particles_, n_real_, spec_.bodies);
+  }
+  if (report) report->reflections = count;
+  return count;
+}
+
+template <int Dim>
 void Simulation<Dim>::kick_drift_kick(double dt, StepReport& report) {
   const std::size_t n = n_real_;
   auto& p = particles_;
@@ -185,16 +316,19 @@ void Simulation<Dim>::kick_drift_kick(double dt, StepReport& report) {
     p.x[i] += dt * p.v[i];  // drift
   }
   const Vec<Dim> before = total_momentum();
-  report.reflections = reflect_at_walls(p, n, boundary_);  // may reverse the half-step v
-  if (report.reflections > 0) impulse_ += total_momentum() - before;
+  if (reflect_all(&report) > 0) impulse_ += total_momentum() - before;  // may reverse v
   const Vec<Dim> force_old = total_force();
+  const bool open = spec_.open();
+  const double power_old = open ? boundary_power(nullptr) : 0.0;  // at the half-step v
   for (std::size_t i = 0; i < n; ++i) {
     v0_[i] = p.v[i];
     p.v[i] += 0.5 * dt * p.a[i];  // predicted, for the viscosity and div v of the evaluation
     p.u[i] = u0_[i] + 0.5 * dt * p.dudt[i];
   }
   advance_alpha(p, n, dt, scheme_);
+  eval_time_ = state_.time + dt;
   evaluate(dt, report);
+  if (open) state_.boundary_work += 0.5 * dt * (power_old + boundary_power(&v0_));
   for (std::size_t i = 0; i < n; ++i) {
     p.v[i] = v0_[i] + 0.5 * dt * p.a[i];  // closing half-kick with the new rates
     p.u[i] = u0_[i] + 0.5 * dt * p.dudt[i];
@@ -216,10 +350,12 @@ void Simulation<Dim>::predictor_corrector(double dt, StepReport& report) {
   }
   // Reflections at the half step only keep the evaluation inside the walls; the corrector
   // below starts again from x0, v0, and the final reflections are the ones that count.
-  reflect_at_walls(p, n, boundary_);
+  reflect_all(nullptr);
   advance_alpha(p, n, dt, scheme_);
+  eval_time_ = state_.time + 0.5 * dt;
   evaluate(0.5 * (state_.dt_last + dt), report);
   impulse_ += dt * total_force();
+  if (spec_.open()) state_.boundary_work += dt * boundary_power(nullptr);
   for (std::size_t i = 0; i < n; ++i) {  // corrector with the half-step rates
     const Vec<Dim> v_new = v0_[i] + dt * p.a[i];
     p.x[i] = x0_[i] + 0.5 * dt * (v0_[i] + v_new);
@@ -227,8 +363,7 @@ void Simulation<Dim>::predictor_corrector(double dt, StepReport& report) {
     p.u[i] = u0_[i] + dt * p.dudt[i];
   }
   const Vec<Dim> before = total_momentum();
-  report.reflections = reflect_at_walls(p, n, boundary_);
-  if (report.reflections > 0) impulse_ += total_momentum() - before;
+  if (reflect_all(&report) > 0) impulse_ += total_momentum() - before;
 }
 
 template <int Dim>
@@ -239,6 +374,7 @@ StepReport Simulation<Dim>::step(double t_stop) {
     throw std::invalid_argument("step: t_stop " + std::to_string(t_stop)
                                 + " is not after the current time " + std::to_string(state_.time));
   }
+  if (spec_.open()) transfer(report);
   double dt = std::min(state_.dt_next, options_.dt_max);
   const bool last = dt >= remaining;
   if (last) dt = remaining;
@@ -282,10 +418,27 @@ Vec<Dim> Simulation<Dim>::total_momentum() const {
 }
 
 template <int Dim>
+ConservedTotals<Dim> Simulation<Dim>::net_flux() const {
+  ConservedTotals<Dim> f;
+  f.mass = state_.net_mass;
+  f.kinetic = state_.net_kinetic;
+  f.thermal = state_.net_thermal;
+  for (int k = 0; k < Dim; ++k) f.momentum[k] = state_.net_momentum[k];
+  return f;
+}
+
+template <int Dim>
 void Simulation<Dim>::track_conservation() {
   for (int k = 0; k < Dim; ++k) state_.boundary_impulse[k] = impulse_[k];
   ConservedTotals<Dim> now = totals();
   now.momentum -= impulse_;  // the balance P - P0 - I (see the header comment)
+  if (spec_.open() || spec_.corner_fix.options.enabled) {
+    const ConservedTotals<Dim> f = net_flux();
+    now.mass -= f.mass;
+    now.momentum -= f.momentum;
+    now.kinetic -= f.kinetic + state_.boundary_work;
+    now.thermal -= f.thermal;
+  }
   const ConservationErrors<Dim> e = conservation_errors(initial_, now);
   worst_.mass = std::max(worst_.mass, std::abs(e.mass));
   worst_.energy = std::max(worst_.energy, std::abs(e.energy));
@@ -301,7 +454,7 @@ double Simulation<Dim>::mean_neighbours() const {
   for (std::size_t i = 0; i < n_real_; ++i) {
     const double r = support_ * particles_.h[i];
     for (std::uint32_t j : list_.of(i)) {
-      if (boundary_.box.separation(particles_.x[i], particles_.x[j]).squaredNorm() < r * r) {
+      if (spec_.walls.box.separation(particles_.x[i], particles_.x[j]).squaredNorm() < r * r) {
         ++count;
       }
     }

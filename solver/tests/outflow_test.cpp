@@ -244,9 +244,10 @@ TEST(OutflowBoundary, GhostsCopyTheLastLayerAndFollowTheirParents) {
   outflow.update(p);
   EXPECT_TRUE(close_abs(p.x[8][0], 1.26, 1e-15, "ghost follows its parent"));
   EXPECT_EQ(p.rho[8], 9.0);
-  EXPECT_THROW(outflow.make_ghosts(p, 6, 0.25), std::invalid_argument);  // 1.01 > exit
+  // 1.01 > exit: a particle that crossed during a step (removed at the next remove()) is no parent.
+  EXPECT_EQ(outflow.make_ghosts(p, 6, 0.25), 2u);
   EXPECT_THROW(outflow.make_ghosts(p, 6, 0.0), std::invalid_argument);
-  EXPECT_EQ(outflow.size(), 3u);  // a failed make_ghosts leaves the block as it was
+  EXPECT_EQ(outflow.size(), 2u);  // a failed make_ghosts leaves the block as it was
   p.resize(9);
   EXPECT_THROW(outflow.update(p), std::logic_error);
   // Ids of outflow ghosts never collide with box-wall ghost ids of any parent.

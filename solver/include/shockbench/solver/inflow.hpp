@@ -137,6 +137,10 @@ class InflowBuffer {
   // advance(dt), refill(particles, n_real), append(particles).
   BoundaryFlux<Dim> advance(ParticleSet<Dim>& particles, std::size_t n_real, double dt);
 
+  // True if, at the current clock, refill() would turn at least one row into fluid (the first
+  // row's position has reached the face; the same test as refill's).
+  bool row_ready() const;
+
   std::size_t size() const;  // buffer particles in the block (fixed between refills)
   std::size_t offset() const { return offset_; }  // index of the block's first particle
   double time() const { return time_ + compensation_; }

@@ -77,8 +77,9 @@ class OutflowBoundary {
 
   // Appends, at the end of the set, a ghost for each real particle [0, n_real) within the layer
   // thickness L(reach) of the deletion plane, at x + L along the outflow direction. Returns the
-  // number of ghosts. Throws std::invalid_argument if reach is not finite and > 0, or if a real
-  // particle lies beyond the deletion plane (call remove first; the message names it).
+  // number of ghosts. A real particle beyond the deletion plane (one that crossed it during a
+  // step, awaiting the next remove()) gets no ghost. Throws std::invalid_argument if reach is
+  // not finite and > 0.
   std::size_t make_ghosts(ParticleSet<Dim>& particles, std::size_t n_real, double reach);
 
   // Refreshes the ghosts from their parents (every field, position shifted by L). No
@@ -88,6 +89,8 @@ class OutflowBoundary {
   // Layer thickness for a given reach: the smallest multiple of spec.row_spacing >= reach.
   double layer(double reach) const;
   double exit_plane() const { return exit_; }  // x_exit
+  // True if x lies beyond the deletion plane (remove() would delete a real particle there).
+  bool is_beyond(const Vec<Dim>& x) const { return beyond(x); }
   std::size_t size() const { return parent_.size(); }
   std::size_t offset() const { return offset_; }  // index of the first ghost
   std::span<const std::size_t> parents() const { return parent_; }

@@ -16,6 +16,21 @@
 // periodic box I stays at round-off. A NaN, an infinity or a negative density or energy stops the
 // run with an InvalidParticleError naming the particle id, the field, the step and the time.
 //
+// Open boundaries and bodies (boundary_spec.hpp). Particles join from the inflow buffer and
+// leave through the outflows at the start of a step, when a buffer row has reached the face or a
+// real particle is beyond an exit plane (no integrator scratch is alive then); the step rebuilds
+// the lists. Joined particles start with a = 0 and du/dt = 0 (the inflow state is uniform).
+// Boundary blocks, in the order of inflow.hpp except that the outflow layer comes after the
+// polygon images and gets none itself (an inclined wall crossing the exit, like the wedge's ramp,
+// would put shifted outflow copies inside the body; only margin particles see the difference):
+//   reals | inflow buffer | polygon images (parents: reals, buffer) | outflow layers | box images
+// Balance with open faces: M - M0 = F_in - F_out (the mass of the joined and removed particles),
+// P - P0 - I = F_in - F_out likewise, and E - E0 - W = F_in - F_out, with W the work of the
+// boundary blocks on the reals, sum m (v . a + du/dt) (which real-real pairs cancel) integrated
+// with the integrator's quadrature: it carries the p v A of the inflow and outflow pressure.
+// The corner fix is not conservative; its energy change is added to W so the balance stays a
+// check of the scheme (reported apart in corner_fix_energy()).
+//
 // Restarts: every quantity that survives a step lives in the ParticleSet or in RunState, and the
 // step after each output (sync_point()) always rebuilds the neighbour lists. A run restarted from
 // a snapshot written at a sync point therefore repeats the uninterrupted run bit for bit.
@@ -23,8 +38,10 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
+#include <shockbench/solver/boundary_spec.hpp>
 #include <shockbench/solver/box_walls.hpp>
 #include <shockbench/solver/cell_list.hpp>
 #include <shockbench/solver/density.hpp>
@@ -32,6 +49,7 @@
 #include <shockbench/solver/forces.hpp>
 #include <shockbench/solver/integrator.hpp>
 #include <shockbench/solver/particle_set.hpp>
+#include <shockbench/solver/polygon_walls.hpp>
 #include <shockbench/solver/scheme.hpp>
 #include <shockbench/solver/time_step.hpp>
 #include <shockbench/solver/wall_spec.hpp>
@@ -51,6 +69,11 @@ struct RunState {
   double dt_next = 0.0;                      // the step the last evaluation allows
   double dt_last = 0.0;                      // the previous step (d(div v)/dt uses it)
   std::array<double, 3> boundary_impulse{};  // I of the momentum balance (first Dim entries)
+  // Open boundaries (zero without): inflow rows joined, and the net flux F_in - F_out.
+  std::int64_t inflow_rows_joined = 0;
+  double net_mass = 0.0, net_kinetic = 0.0, net_thermal = 0.0;
+  std::array<double, 3> net_momentum{};
+  double boundary_work = 0.0;  // W of the energy balance (see the header comment)
 };
 
 struct StepReport {
@@ -62,17 +85,21 @@ struct StepReport {
   std::size_t ghosts = 0;
   std::size_t reflections = 0;
   std::size_t density_retries = 0;  // rebuilds because h outgrew the lists
+  std::size_t joined = 0;           // particles that joined from the inflow buffer
+  std::size_t removed = 0;          // particles removed at the outflows
+  std::size_t corner_resets = 0;    // particles the corner fix reset
 };
 
 template <int Dim>
 class Simulation {
  public:
   // A new run: evaluates densities and forces of the initial state (t = 0).
-  Simulation(ParticleSet<Dim> particles, WallSpec<Dim> boundary, Scheme scheme,
+  Simulation(ParticleSet<Dim> particles, BoundarySpec<Dim> boundary, Scheme scheme,
              SimulationOptions options = {});
   // A restart: particles and state as written at a sync point; no evaluation (the stored rates
   // are the ones the uninterrupted run would use).
-  Simulation(ParticleSet<Dim> particles, WallSpec<Dim> boundary, Scheme scheme,
+  // With an inflow, the buffer resumes from state.inflow_rows_joined at state.time.
+  Simulation(ParticleSet<Dim> particles, BoundarySpec<Dim> boundary, Scheme scheme,
              SimulationOptions options, RunState state, ConservedTotals<Dim> initial_totals);
 
   // One step of min(dt_next, dt_max, t_stop - time); ends exactly at t_stop when it is the limit.
@@ -87,7 +114,13 @@ class Simulation {
   const RunState& state() const { return state_; }
   double time() const { return state_.time; }
   const Scheme& scheme() const { return scheme_; }
-  const WallSpec<Dim>& boundary() const { return boundary_; }
+  const WallSpec<Dim>& boundary() const { return spec_.walls; }
+  const BoundarySpec<Dim>& boundaries() const { return spec_; }
+  // Net flux F_in - F_out through the open faces so far (zero without open faces).
+  ConservedTotals<Dim> net_flux() const;
+  std::size_t particles_joined() const { return joined_; }
+  std::size_t particles_removed() const { return removed_; }
+  double corner_fix_energy() const { return corner_energy_; }
   const SimulationOptions& options() const { return options_; }
   const ConservedTotals<Dim>& initial_totals() const { return initial_; }
   ConservedTotals<Dim> totals() const { return conserved_totals(particles_, n_real_); }
@@ -105,12 +138,20 @@ class Simulation {
   void kick_drift_kick(double dt, StepReport& report);
   void predictor_corrector(double dt, StepReport& report);
   void track_conservation();
+  void transfer(StepReport& report);
+  void make_boundary_blocks(StepReport& report);
+  void update_boundary_blocks();
+  bool blocks_in_place() const;
+  void open_blocks(double time, std::int64_t rows_joined);
+  std::size_t reflect_all(StepReport* report);
+  void corner_fix(StepReport& report);
+  double boundary_power(const std::vector<Vec<Dim>>* velocities) const;
   Vec<Dim> total_force() const;
   Vec<Dim> total_momentum() const;
 
   ParticleSet<Dim> particles_;
   std::size_t n_real_ = 0;
-  WallSpec<Dim> boundary_;
+  BoundarySpec<Dim> spec_;
   Scheme scheme_;
   SimulationOptions options_;
   RunState state_;
@@ -119,6 +160,13 @@ class Simulation {
   CellList<Dim> cells_;
   NeighbourList list_;
   WallGhosts<Dim> ghosts_;
+  std::optional<InflowBuffer<Dim>> buffer_;
+  std::vector<OutflowBoundary<Dim>> outflows_;
+  PolygonWallGhosts polygon_ghosts_;  // 2D only
+  std::size_t box_offset_ = 0;        // index of the first box-face image (n_real_ if no blocks)
+  double eval_time_ = 0.0;            // the time of the positions the evaluation sees
+  std::size_t joined_ = 0, removed_ = 0;
+  double corner_energy_ = 0.0;
   std::vector<Vec<Dim>> x_at_build_;
   std::vector<double> h_at_build_, reach_;
   bool force_rebuild_ = true;

@@ -1,0 +1,204 @@
+// The driver with open faces and polygon bodies (boundary_spec.hpp): a uniform flow parallel to
+// each wall of a polygon stays uniform and out of the body, and a uniform supersonic flow through
+// an inflow/outflow channel stays uniform with a constant particle count, its balances of mass,
+// momentum and energy closed by the boundary fluxes.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <shockbench/solver/boundary_spec.hpp>
+#include <shockbench/solver/lattice.hpp>
+#include <shockbench/solver/simulation.hpp>
+#include <shockbench/testing/close_to.hpp>
+
+namespace shockbench::solver {
+namespace {
+
+Scheme standard_scheme() {
+  Scheme s;
+  s.gamma = 1.4;
+  s.viscosity = ViscosityForm::signal_velocity;
+  s.viscosity_switch = ViscositySwitch::morris_monaghan;
+  s.conductivity = true;
+  return s;
+}
+
+// Fills `lattice` with the uniform state (rho, p, v), skipping points inside any body.
+ParticleSet<2> uniform_particles(const Lattice<2>& lattice, const std::vector<Body>& bodies,
+                                 double rho, double p, const Vec<2>& v) {
+  const double gamma = 1.4;
+  ParticleSet<2> out;
+  for (const auto& x : lattice.positions) {
+    if (std::any_of(bodies.begin(), bodies.end(), [&](const Body& b) { return inside(b, x); })) {
+      continue;
+    }
+    const std::size_t i = out.size();
+    out.resize(i + 1);
+    out.x[i] = x;
+    out.v[i] = v;
+    out.m[i] = rho * lattice.geometry.cell_volume;
+    out.rho[i] = rho;
+    out.u[i] = p / ((gamma - 1) * rho);
+    out.p[i] = p;
+    out.cs[i] = std::sqrt(gamma * p / rho);
+    out.h[i] = CubicSpline::default_eta * lattice.geometry.mean_spacing();
+    out.omega[i] = 1.0;
+    out.alpha[i] = 1.0;
+    out.id[i] = static_cast<std::int64_t>(i);
+  }
+  return out;
+}
+
+// Points of a cubic lattice of spacing d whose rows are parallel to the wall (a -> b) and whose
+// first row lies d / 2 from it on the fluid side, inside [0, 1]^2.
+Lattice<2> wall_aligned_lattice(const Segment& wall, double d) {
+  Lattice<2> out;
+  const Vec<2> t = wall.unit_tangent(), n = wall.right_normal();
+  for (int i = 0; i < int(2 / d); ++i) {
+    for (int j = -int(2 / d); j < int(2 / d); ++j) {
+      const Vec<2> x = wall.a + (j + 0.5) * d * t + (i + 0.5) * d * n;
+      if (x[0] > 0 && x[0] < 1 && x[1] > 0 && x[1] < 1) out.positions.push_back(x);
+    }
+  }
+  out.geometry.cell_volume = d * d;
+  return out;
+}
+
+struct NormalVelocity {
+  double rms = 0.0, max = 0.0;
+  std::size_t count = 0, inside = 0;
+};
+
+// Uniform flow at speed U along `wall` (fluid on its right) with the wall's line as the only body
+// (a half-plane), in an open box [0, 1]^2 for t = 0.1: |v . n| / U of the particles within 3 h
+// of the wall's middle half (the free edges of the box are >= 0.21 > c t + 2 h = 0.13 away from
+// them).
+NormalVelocity flow_along(const Segment& wall, const Lattice<2>& lattice, double speed,
+                          const std::string& name) {
+  const Vec<2> t = wall.unit_tangent();
+  const Body half_plane{name, {wall.a - 3.0 * t, wall.b + 3.0 * t}, false};
+  BoundarySpec<2> spec(
+      WallSpec<2>::with_axes(Vec<2>(0, 0), Vec<2>(1, 1), {FaceKind::open, FaceKind::open}));
+  spec.bodies = {half_plane};
+  Simulation<2> sim(uniform_particles(lattice, spec.bodies, 1.0, 1.0, speed * t), spec,
+                    standard_scheme());
+  NormalVelocity out;
+  sim.run_until(0.05, [&](const StepReport&) {
+    for (std::size_t i = 0; i < sim.n_real(); ++i)
+      out.inside += inside(half_plane, sim.particles().x[i]);
+  });
+  const auto& p = sim.particles();
+  double sum2 = 0.0;
+  for (std::size_t i = 0; i < sim.n_real(); ++i) {
+    const double s = wall.closest_parameter(p.x[i]);
+    if (s < 0.25 || s > 0.75 || wall.line_distance(p.x[i]) > 3 * p.h[i]) continue;
+    const double vn = p.v[i].dot(wall.right_normal()) / speed;
+    out.max = std::max(out.max, std::abs(vn));
+    sum2 += vn * vn;
+    ++out.count;
+  }
+  out.rms = out.count ? std::sqrt(sum2 / double(out.count)) : 0.0;
+  return out;
+}
+
+// Each wall of a triangle (its base between lattice rows, the other two inclined), with a
+// uniform subsonic flow along it (U = 0.3, sound speed 1.18). On a lattice whose rows are
+// parallel to the wall the mirror images continue the lattice: the flow stays exact. On the
+// axis-aligned lattice the inclined walls cut the rows, particles sit at every distance from the
+// wall and the density error of the cut lattice (up to 30%, polygon_walls.hpp) drives a normal
+// velocity that does not scale with U: reported, and bounded by the measured value with margin.
+// No particle ever enters the body.
+TEST(SimulationOpen, UniformFlowAlongEachPolygonWallStaysUniformAndOutside) {
+  const double spacing = 1.0 / 40, speed = 0.3;
+  const Body triangle{"triangle", {Vec<2>(0.3, 0.3), Vec<2>(0.7, 0.3), Vec<2>(0.5, 0.62)}, true};
+  const auto cubic = make_lattice<2>(LatticeType::cubic, Vec<2>(0, 0), Vec<2>(1, 1), spacing);
+  for (std::size_t s = 0; s < triangle.segment_count(); ++s) {
+    const Segment wall = triangle.segment(s);
+    const std::string name = "wall " + std::to_string(s);
+    const NormalVelocity aligned =
+        flow_along(wall, wall_aligned_lattice(wall, spacing), speed, name);
+    const NormalVelocity cut = flow_along(wall, cubic, speed, name);
+    std::printf(
+        "%s: |v.n| / U, rows parallel: rms %.3g, max %.3g (%zu particles); axis lattice: "
+        "rms %.3g, max %.3g (%zu)\n",
+        name.c_str(), aligned.rms, aligned.max, aligned.count, cut.rms, cut.max, cut.count);
+    ASSERT_GT(aligned.count, 20u);
+    ASSERT_GT(cut.count, 20u);
+    EXPECT_EQ(aligned.inside + cut.inside, 0u) << name;
+    // What remains is the precursor of the rarefactions from the box's free edges (5.8e-4 at the
+    // base, 0.21 from the bottom edge; 2e-5 at the others; it grows with t).
+    EXPECT_TRUE(testing::close_abs(aligned.max, 0.0, 2e-3, name + " rows parallel, max |v.n| / U"));
+    // Base between rows: the same lattice as the parallel one; inclined walls: 0.32 measured.
+    EXPECT_TRUE(testing::close_abs(cut.max, 0.0, s == 0 ? 2e-3 : 0.5,
+                                   name + " axis lattice, max |v.n| / U"));
+  }
+}
+
+// Mach 3 through a channel: inflow buffer on the left, outflow on the right, periodic in y. The
+// state stays the inflow state, the particle count stays within one lattice row of the initial
+// count, and the balances close with the boundary fluxes, for both integrators.
+TEST(SimulationOpen, SupersonicChannelStaysUniformWithConstantCount) {
+  const double n = 40, spacing = 1.0 / n;
+  const double margin = 3 * spacing;
+  const InflowState state;  // rho 1.4, p 1, c 1, speed 3
+  const auto lattice =
+      make_lattice<2>(LatticeType::cubic, Vec<2>(0, 0), Vec<2>(1 + margin, 0.25), spacing);
+  const std::size_t row = lattice.geometry.rows[1];
+  for (Integrator integrator : {Integrator::leapfrog_kdk, Integrator::predictor_corrector}) {
+    const std::string name(to_string(integrator));
+    SimulationOptions options;
+    options.integrator = integrator;
+    ParticleSet<2> particles =
+        uniform_particles(lattice, {}, state.rho, state.p, Vec<2>(state.speed, 0));
+    const std::size_t n0 = particles.size();
+    BoundarySpec<2> spec(WallSpec<2>::with_axes(Vec<2>(0, 0), Vec<2>(1 + margin, 0.25),
+                                                {FaceKind::open, FaceKind::periodic}));
+    InflowSpec<2> in;
+    in.lattice = lattice.geometry;
+    in.state = state;
+    const double h = CubicSpline::default_eta * spacing;
+    in.depth = CubicSpline::support * (1 + options.skin) * h + 2 * spacing;
+    in.first_id = static_cast<std::int64_t>(n0);
+    spec.inflow = in;
+    spec.outflows.push_back(OutflowSpec<2>{0, 1, 1.0, margin, spacing});
+    Simulation<2> sim(std::move(particles), spec, standard_scheme(), options);
+    std::size_t lo = n0, hi = n0;
+    sim.run_until(0.5, [&](const StepReport&) {
+      lo = std::min(lo, sim.n_real());
+      hi = std::max(hi, sim.n_real());
+    });
+    // Everything initially there has left (3 x 0.5 > 1 + margin) and been replaced.
+    EXPECT_GT(sim.particles_joined(), n0) << name;
+    EXPECT_LE(hi - lo, row) << name << ": count between " << lo << " and " << hi;
+    double dv = 0.0, drho = 0.0;
+    const auto& p = sim.particles();
+    for (std::size_t i = 0; i < sim.n_real(); ++i) {
+      if (p.x[i][0] > 1.0) continue;  // the margin: the outflow layer's price (outflow.hpp)
+      dv = std::max(dv, (p.v[i] - Vec<2>(state.speed, 0)).norm() / state.speed);
+      drho = std::max(drho, std::abs(p.rho[i] / state.rho - 1));
+    }
+    std::printf(
+        "%s: count %zu .. %zu (row %zu), max |v - V| / V %.3g, max |rho / rho0 - 1| %.3g, "
+        "balances: mass %.3g, momentum %.3g, energy %.3g\n",
+        name.c_str(), lo, hi, row, dv, drho, sim.worst_errors().mass,
+        sim.worst_errors().momentum.maxCoeff(), sim.worst_errors().energy);
+    // In the measured domain x <= 1. The summation density of the lattice exceeds rho0 by the
+    // lattice sum factor (~1e-3, lattice_density.hpp) while the buffer keeps rho0: the only
+    // disturbance.
+    EXPECT_TRUE(testing::close_abs(dv, 0.0, 2e-3, name + " max |v - V| / V"));
+    EXPECT_TRUE(testing::close_abs(drho, 0.0, 5e-3, name + " max |rho / rho0 - 1|"));
+    EXPECT_TRUE(testing::close_abs(sim.worst_errors().mass, 0.0, 1e-13, name + " mass balance"));
+    EXPECT_TRUE(testing::close_abs(sim.worst_errors().momentum.maxCoeff(), 0.0, 1e-4,
+                                   name + " momentum balance"));
+    // The integrators' own energy error (1e-3 in the Sod test of simulation_test).
+    EXPECT_TRUE(testing::close_abs(sim.worst_errors().energy, 0.0, 1e-3, name + " energy balance"));
+  }
+}
+
+}  // namespace
+}  // namespace shockbench::solver
