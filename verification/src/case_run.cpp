@@ -1,6 +1,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include <omp.h>
 
@@ -12,6 +13,7 @@
 #include <shockbench/verification/build_info.hpp>
 #include <shockbench/verification/case_norms.hpp>
 #include <shockbench/verification/case_run.hpp>
+#include <shockbench/verification/flow_metrics.hpp>
 #include <shockbench/verification/progress.hpp>
 
 namespace shockbench::verification {
@@ -111,11 +113,77 @@ std::string summary_text(const RunOutcome& o, const CaseSettings& s, std::size_t
 }
 
 template <int Dim>
+void judge_exact(const ExactSolution& exact, const sv::Simulation<Dim>& sim, const CaseSettings& s,
+                 const std::filesystem::path& folder, RunOutcome& outcome, double wall_s) {
+  const double t = sim.time();
+  const SampledExact sampled =
+      sample_exact(sim.particles(), sim.n_real(), exact, t, s.metrics.profile);
+  ErrorRow base;
+  base.case_name = s.case_name;
+  base.variant = s.variant;
+  base.dim = Dim;
+  base.resolution = s.resolution;
+  base.time = t;
+  base.steps = std::size_t(sim.state().step);
+  base.wall_s = wall_s;
+  const auto jumps = exact.jump_positions(t);
+  outcome.errors = compute_error_rows(sampled, Dim, jumps, s.metrics, base);
+  outcome.metrics = case_metrics(s.problem, sampled, exact, t, s.metrics);
+
+  // The exact solution at the particles, with its jumps, in the last snapshot.
+  std::vector<sv::ReferenceColumn> columns = {{"coordinate", sampled.coordinate},
+                                              {"rho", sampled.rho},
+                                              {"u", sampled.u},
+                                              {"p", sampled.p},
+                                              {"e", sampled.e}};
+  sv::JumpTable table;
+  table.state_names = {"rho", "u", "p", "e"};
+  for (const auto& j : exact.jumps(t)) {
+    table.jumps.push_back({j.position,
+                           std::string(reference::to_string(j.kind)),
+                           {j.left.rho, j.left.u, j.left.p, j.left.e},
+                           {j.right.rho, j.right.u, j.right.p, j.right.e}});
+  }
+  sv::write_reference(folder / (snapshot_name(s.snapshots) + ".h5"), columns, table);
+
+  // The exact profile on a fine grid, for plots.
+  const bool radial = s.metrics.profile == ProfileCoordinate::r;
+  const auto [lo_it, hi_it] =
+      std::minmax_element(sampled.coordinate.begin(), sampled.coordinate.end());
+  const double lo = radial ? 0.0 : *lo_it, hi = *hi_it;
+  std::string csv = radial ? "r,rho,u,p,e\n" : "x,rho,u,p,e\n";
+  for (int i = 0; i < 2000; ++i) {
+    const double c = lo + (i + 0.5) * (hi - lo) / 2000.0;
+    const auto st = exact.at(c, t);
+    char line[160];
+    std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g\n", c, st.rho, st.u, st.p,
+                  st.e);
+    csv += line;
+  }
+  write_file_atomically(folder / "exact.csv", csv);
+}
+
+// The flow cases: no exact solution at the particles; their metrics and the density grid.
+void judge_flow(const FlowGeometry& g, const sv::Simulation<2>& sim,
+                const std::filesystem::path& folder, RunOutcome& outcome) {
+  const auto& p = sim.particles();
+  outcome.metrics = g.problem == "wedge" ? wedge_metrics(g, p, sim.n_real())
+                                         : windtunnel_metrics(g, p, sim.n_real());
+  // 100 cells per unit length, whatever the resolution, so successive runs compare cell by cell.
+  const auto nx = static_cast<std::size_t>(std::lround(100 * g.length));
+  const auto ny = static_cast<std::size_t>(std::lround(100 * g.height));
+  write_density_grid(folder / "density_grid.csv",
+                     density_grid(p, sim.n_real(), g.bodies, nx, ny, 0.0, g.length, 0.0, g.height));
+}
+
+template <int Dim>
 RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
                   const RunOptions& options) {
   PreparedCase<Dim> prepared = prepare_case<Dim>(library, request);  // throws on bad input
   const CaseSettings& s = prepared.settings;
-  const ExactSolution exact = exact_solution_of(prepared);
+  const bool flow = prepared.flow.has_value();
+  std::optional<ExactSolution> exact;
+  if (!flow) exact = exact_solution_of(prepared);
   if (options.threads > 0) omp_set_num_threads(options.threads);
 
   RunOutcome outcome;
@@ -152,8 +220,9 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
   };
   std::vector<sv::XdmfEntry> series;
   try {
-    sv::Simulation<Dim> sim(std::move(prepared.initial.particles), prepared.initial.boundary,
-                            s.scheme, s.options);
+    sv::Simulation<Dim> sim(std::move(prepared.initial.particles), prepared.boundary, s.scheme,
+                            s.options);
+    double particle_steps = 0.0;
     sv::ConservationLog<Dim> log(folder / "conservation.csv", sim.initial_totals());
     log.record(0, 0.0, 0.0, sim.initial_totals());
     auto write = [&](int index) {
@@ -171,6 +240,7 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
       const double t_out = k == s.snapshots ? s.end_time : s.end_time * k / s.snapshots;
       sim.run_until(t_out, [&](const sv::StepReport& r) {
         log.record(r.step, r.time, r.dt, sim.totals());
+        particle_steps += double(sim.n_real());
         progress.update(std::size_t(r.step), r.time, r.dt, sim.n_real());
       });
       if (options.snapshots || k == s.snapshots) write(k);
@@ -180,53 +250,11 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
     log.close();
     sv::write_xdmf_series(folder / "snapshots.xmf", series, Dim);
 
-    // Judge the final state.
-    const double t = sim.time();
-    const SampledExact sampled =
-        sample_exact(sim.particles(), sim.n_real(), exact, t, s.metrics.profile);
-    ErrorRow base;
-    base.case_name = s.case_name;
-    base.variant = s.variant;
-    base.dim = Dim;
-    base.resolution = s.resolution;
-    base.time = t;
-    base.steps = std::size_t(sim.state().step);
-    base.wall_s = wall();
-    const auto jumps = exact.jump_positions(t);
-    outcome.errors = compute_error_rows(sampled, Dim, jumps, s.metrics, base);
-    outcome.metrics = case_metrics(s.problem, sampled, exact, t, s.metrics);
-
-    // The exact solution at the particles, with its jumps, in the last snapshot.
-    std::vector<sv::ReferenceColumn> columns = {{"coordinate", sampled.coordinate},
-                                                {"rho", sampled.rho},
-                                                {"u", sampled.u},
-                                                {"p", sampled.p},
-                                                {"e", sampled.e}};
-    sv::JumpTable table;
-    table.state_names = {"rho", "u", "p", "e"};
-    for (const auto& j : exact.jumps(t)) {
-      table.jumps.push_back({j.position,
-                             std::string(reference::to_string(j.kind)),
-                             {j.left.rho, j.left.u, j.left.p, j.left.e},
-                             {j.right.rho, j.right.u, j.right.p, j.right.e}});
+    if (flow) {
+      if constexpr (Dim == 2) judge_flow(*prepared.flow, sim, folder, outcome);
+    } else {
+      judge_exact(*exact, sim, s, folder, outcome, wall());
     }
-    sv::write_reference(folder / (snapshot_name(s.snapshots) + ".h5"), columns, table);
-
-    // The exact profile on a fine grid, for plots.
-    const bool radial = s.metrics.profile == ProfileCoordinate::r;
-    const auto [lo_it, hi_it] =
-        std::minmax_element(sampled.coordinate.begin(), sampled.coordinate.end());
-    const double lo = radial ? 0.0 : *lo_it, hi = *hi_it;
-    std::string csv = radial ? "r,rho,u,p,e\n" : "x,rho,u,p,e\n";
-    for (int i = 0; i < 2000; ++i) {
-      const double c = lo + (i + 0.5) * (hi - lo) / 2000.0;
-      const auto st = exact.at(c, t);
-      char line[160];
-      std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g\n", c, st.rho, st.u, st.p,
-                    st.e);
-      csv += line;
-    }
-    write_file_atomically(folder / "exact.csv", csv);
 
     const auto worst = sim.worst_errors();
     double worst_momentum = 0.0;
@@ -237,6 +265,16 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
         {"worst_relative_error",
          {{"mass", worst.mass}, {"momentum", worst_momentum}, {"energy", worst.energy}}}};
     run["steps"] = sim.state().step;
+    run["particle_steps"] = particle_steps;
+    run["final_particles"] = sim.n_real();
+    if (sim.boundaries().open()) {
+      const auto f = sim.net_flux();
+      run["open_boundaries"] = {{"joined", sim.particles_joined()},
+                                {"removed", sim.particles_removed()},
+                                {"net_mass_flux", f.mass},
+                                {"boundary_work", sim.state().boundary_work},
+                                {"corner_fix_energy", sim.corner_fix_energy()}};
+    }
     run["neighbour_rebuilds"] = sim.neighbour_rebuilds();
     run["mean_neighbours"] = sim.mean_neighbours();
     run["status"] = "ok";
@@ -249,6 +287,9 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
     outcome.ok = false;
   }
   run["wall_s"] = wall();
+  if (run.contains("particle_steps")) {
+    run["particle_steps_per_s"] = run["particle_steps"].get<double>() / run["wall_s"].get<double>();
+  }
   if (outcome.ok) {
     for (auto& r : outcome.errors) r.wall_s = run["wall_s"];
     write_errors_files(folder, outcome.errors);

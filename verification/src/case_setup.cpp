@@ -172,7 +172,7 @@ PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& re
   s.case_name = request.case_name;
   s.variant = request.variant;
   s.variant_description = library.variant_description(request.variant);
-  s.problem = p.choice("Case", "problem", {"sod", "sedov", "noh"});
+  s.problem = p.choice("Case", "problem", {"sod", "sedov", "noh", "wedge", "windtunnel_step"});
   s.description = p.text("Case", "description", "");
   s.dim = Dim;
   case_dims(p);
@@ -208,6 +208,17 @@ PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& re
   if (s.problem == "sod") out.initial = sod_initial<Dim>(p, s);
   if (s.problem == "sedov") out.initial = sedov_initial<Dim>(p, s);
   if (s.problem == "noh") out.initial = noh_initial<Dim>(p, s);
+  out.boundary = out.initial.boundary;
+  if (is_flow_problem(s.problem)) {
+    if constexpr (Dim == 2) {
+      FlowSetup f = flow_setup(p, s.scheme, s.options, s.resolution, s.problem);
+      out.initial = std::move(f.initial);
+      out.boundary = std::move(f.boundary);
+      out.flow = f.geometry;
+    } else {
+      throw ParameterError("--dim: case " + request.case_name + " runs in 2 dimensions only");
+    }
+  }
   p.check_all_used();
   return out;
 }
@@ -216,6 +227,10 @@ template <int Dim>
 ExactSolution exact_solution_of(const PreparedCase<Dim>& prepared) {
   ParameterSet p = prepared.parameters;  // a copy: reading marks keys, nothing else changes
   const std::string& problem = prepared.settings.problem;
+  if (is_flow_problem(problem)) {
+    throw ParameterError("case " + prepared.settings.case_name + ": problem " + problem
+                         + " has no exact solution");
+  }
   const double gamma = prepared.settings.scheme.gamma;
   if (problem == "sod") {
     ref::RiemannProblem r;

@@ -14,6 +14,7 @@
 #include <shockbench/verification/case_library.hpp>
 #include <shockbench/verification/error_norms.hpp>
 #include <shockbench/verification/exact_solution.hpp>
+#include <shockbench/verification/flow_cases.hpp>
 #include <shockbench/verification/parameter_set.hpp>
 
 namespace shockbench::verification {
@@ -49,7 +50,9 @@ template <int Dim>
 struct PreparedCase {
   CaseSettings settings;
   solver::InitialConditions<Dim> initial;
-  ParameterSet parameters;  // the resolved configuration, every key read
+  solver::BoundarySpec<Dim> boundary;  // initial.boundary, plus open faces and bodies if any
+  std::optional<FlowGeometry> flow;    // the flow cases past bodies (flow_cases.hpp)
+  ParameterSet parameters;             // the resolved configuration, every key read
 };
 
 // The dimension a request runs in (the case's first if the request says 0); throws
@@ -61,6 +64,7 @@ template <int Dim>
 PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& request);
 
 // The exact solution of a prepared case (Riemann for sod, Sedov, Noh) with the case's states.
+// Throws ParameterError for the flow cases (they have none: is_flow_problem).
 template <int Dim>
 ExactSolution exact_solution_of(const PreparedCase<Dim>& prepared);
 

@@ -1,0 +1,28 @@
+# Steady supersonic flow over a ramp (METHOD.md sec. 4.2): an attached oblique shock from the
+# ramp's foot whose angle beta follows the theta-beta-M relation (weak branch,
+# reference::ObliqueShock; NACA Report 1135). Inflow at the left (rho = 1.4, p = 1, speed M with
+# gamma = 1.4 so that c = 1), outflow at the right and at the top, slip walls on the floor and
+# the ramp. M = 2 past theta_max (22.97 deg) gives a detached bow shock: the metrics then report
+# its stand-off distance instead of an angle.
+Case:
+  problem: wedge
+  description: "Oblique wedge: steady attached shock angle and plateau against the theta-beta-M relation (weak branch)"
+  dims: [2]
+  end_time: 3.0          # long enough for the shock to be steady
+  snapshots: 1
+  mach: 3.0
+  theta_deg: 20.0
+  x_ramp: 0.25           # the ramp starts at (x_ramp, 0)
+  length: 2.0            # measured domain [0, length] x [0, height]
+  height: 1.0
+  margin_rows: 5         # outflow margin beyond the exit faces, in lattice rows
+Resolution:
+  default: 50            # particles per unit length (lattice spacing 1 / resolution)
+  ladder_2d: [50, 100, 200]
+  quick_2d: [50]
+InitialConditions:
+  gamma: 1.4
+  rho: 1.4
+  p: 1.0
+Metrics:
+  profile: x             # unused: the wedge's metrics are its own (flow_metrics.hpp)
