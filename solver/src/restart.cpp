@@ -17,6 +17,14 @@ double attribute(const AttributeList& list, const std::string& key) {
                            "file, or written by an older version)");
 }
 
+// An attribute that only runs with open boundaries write: 0 if absent.
+double optional_attribute(const AttributeList& list, const std::string& key) {
+  for (const auto& [k, v] : list) {
+    if (k == key) return attribute(list, key);
+  }
+  return 0.0;
+}
+
 }  // namespace
 
 template <int Dim>
@@ -37,6 +45,16 @@ void record_run_state(const Simulation<Dim>& simulation, SnapshotMetadata<Dim>& 
   }
   a.emplace_back("InitialKinetic", initial.kinetic);
   a.emplace_back("InitialThermal", initial.thermal);
+  if (simulation.boundaries().open() || simulation.boundaries().corner_fix.options.enabled) {
+    a.emplace_back("InflowRowsJoined", s.inflow_rows_joined);
+    a.emplace_back("NetMass", s.net_mass);
+    for (int k = 0; k < Dim; ++k) {
+      a.emplace_back("NetMomentum" + std::to_string(k), s.net_momentum[k]);
+    }
+    a.emplace_back("NetKinetic", s.net_kinetic);
+    a.emplace_back("NetThermal", s.net_thermal);
+    a.emplace_back("BoundaryWork", s.boundary_work);
+  }
 }
 
 template <int Dim>
@@ -54,6 +72,14 @@ RestartState<Dim> restart_state(const SnapshotMetadata<Dim>& metadata) {
   r.initial.mass = attribute(a, "InitialMass");
   r.initial.kinetic = attribute(a, "InitialKinetic");
   r.initial.thermal = attribute(a, "InitialThermal");
+  r.state.inflow_rows_joined = std::int64_t(optional_attribute(a, "InflowRowsJoined"));
+  r.state.net_mass = optional_attribute(a, "NetMass");
+  for (int k = 0; k < Dim; ++k) {
+    r.state.net_momentum[k] = optional_attribute(a, "NetMomentum" + std::to_string(k));
+  }
+  r.state.net_kinetic = optional_attribute(a, "NetKinetic");
+  r.state.net_thermal = optional_attribute(a, "NetThermal");
+  r.state.boundary_work = optional_attribute(a, "BoundaryWork");
   return r;
 }
 

@@ -139,6 +139,60 @@ TEST(SimulationOpen, UniformFlowAlongEachPolygonWallStaysUniformAndOutside) {
   }
 }
 
+// The channel of the next tests: [0, 1 + margin] x [0, 0.25] at 40 per unit length, periodic in
+// y, inflow on the left, outflow at x = 1.
+struct Channel {
+  ParticleSet<2> particles;
+  BoundarySpec<2> spec;
+  std::size_t row = 0;
+};
+
+Channel mach3_channel(const SimulationOptions& options) {
+  const double spacing = 1.0 / 40, margin = 3 * spacing;
+  const InflowState state;  // rho 1.4, p 1, c 1, speed 3
+  const auto lattice =
+      make_lattice<2>(LatticeType::cubic, Vec<2>(0, 0), Vec<2>(1 + margin, 0.25), spacing);
+  Channel c;
+  c.row = lattice.geometry.rows[1];
+  c.particles = uniform_particles(lattice, {}, state.rho, state.p, Vec<2>(state.speed, 0));
+  c.spec = BoundarySpec<2>(WallSpec<2>::with_axes(Vec<2>(0, 0), Vec<2>(1 + margin, 0.25),
+                                                  {FaceKind::open, FaceKind::periodic}));
+  InflowSpec<2> in;
+  in.lattice = lattice.geometry;
+  in.state = state;
+  const double h = CubicSpline::default_eta * spacing;
+  in.depth = CubicSpline::support * (1 + options.skin) * h + 2 * spacing;
+  in.first_id = static_cast<std::int64_t>(c.particles.size());
+  c.spec.inflow = in;
+  c.spec.outflows.push_back(OutflowSpec<2>{0, 1, 1.0, margin, spacing});
+  return c;
+}
+
+// A restart at a sync point (the reals and the RunState, as a snapshot keeps them) repeats the
+// uninterrupted run bit for bit, the inflow buffer resuming from the rows joined.
+TEST(SimulationOpen, ChannelRestartsBitForBit) {
+  const SimulationOptions options;
+  Channel c = mach3_channel(options);
+  Simulation<2> a(c.particles, c.spec, standard_scheme(), options);
+  a.run_until(0.1);
+  a.sync_point();
+  ParticleSet<2> saved = a.particles();
+  saved.resize(a.n_real());
+  Simulation<2> b(saved, c.spec, standard_scheme(), options, a.state(), a.initial_totals());
+  a.run_until(0.2);
+  b.run_until(0.2);
+  ASSERT_EQ(a.n_real(), b.n_real());
+  ASSERT_EQ(a.state().inflow_rows_joined, b.state().inflow_rows_joined);
+  for (std::size_t i = 0; i < a.n_real(); ++i) {
+    ASSERT_EQ(a.particles().id[i], b.particles().id[i]) << i;
+    ASSERT_EQ(a.particles().x[i], b.particles().x[i]) << i;
+    ASSERT_EQ(a.particles().v[i], b.particles().v[i]) << i;
+    ASSERT_EQ(a.particles().u[i], b.particles().u[i]) << i;
+  }
+  EXPECT_EQ(a.worst_errors().energy >= 0, true);
+  EXPECT_EQ(a.state().boundary_work, b.state().boundary_work);
+}
+
 // Mach 3 through a channel: inflow buffer on the left, outflow on the right, periodic in y. The
 // state stays the inflow state, the particle count stays within one lattice row of the initial
 // count, and the balances close with the boundary fluxes, for both integrators.

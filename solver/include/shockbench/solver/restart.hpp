@@ -9,7 +9,9 @@
 namespace shockbench::solver {
 
 // Sets time, step, dt and run_state of `metadata` from the simulation (keys DtLast,
-// BoundaryImpulse<k>, InitialMass, InitialMomentum<k>, InitialKinetic, InitialThermal).
+// BoundaryImpulse<k>, InitialMass, InitialMomentum<k>, InitialKinetic, InitialThermal; with open
+// boundaries or the corner fix also InflowRowsJoined, NetMass, NetMomentum<k>, NetKinetic,
+// NetThermal, BoundaryWork, which restart_state reads as 0 when absent).
 template <int Dim>
 void record_run_state(const Simulation<Dim>& simulation, SnapshotMetadata<Dim>& metadata);
 
