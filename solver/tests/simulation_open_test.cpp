@@ -197,30 +197,14 @@ TEST(SimulationOpen, ChannelRestartsBitForBit) {
 // state stays the inflow state, the particle count stays within one lattice row of the initial
 // count, and the balances close with the boundary fluxes, for both integrators.
 TEST(SimulationOpen, SupersonicChannelStaysUniformWithConstantCount) {
-  const double n = 40, spacing = 1.0 / n;
-  const double margin = 3 * spacing;
-  const InflowState state;  // rho 1.4, p 1, c 1, speed 3
-  const auto lattice =
-      make_lattice<2>(LatticeType::cubic, Vec<2>(0, 0), Vec<2>(1 + margin, 0.25), spacing);
-  const std::size_t row = lattice.geometry.rows[1];
+  const InflowState state;
   for (Integrator integrator : {Integrator::leapfrog_kdk, Integrator::predictor_corrector}) {
     const std::string name(to_string(integrator));
     SimulationOptions options;
     options.integrator = integrator;
-    ParticleSet<2> particles =
-        uniform_particles(lattice, {}, state.rho, state.p, Vec<2>(state.speed, 0));
-    const std::size_t n0 = particles.size();
-    BoundarySpec<2> spec(WallSpec<2>::with_axes(Vec<2>(0, 0), Vec<2>(1 + margin, 0.25),
-                                                {FaceKind::open, FaceKind::periodic}));
-    InflowSpec<2> in;
-    in.lattice = lattice.geometry;
-    in.state = state;
-    const double h = CubicSpline::default_eta * spacing;
-    in.depth = CubicSpline::support * (1 + options.skin) * h + 2 * spacing;
-    in.first_id = static_cast<std::int64_t>(n0);
-    spec.inflow = in;
-    spec.outflows.push_back(OutflowSpec<2>{0, 1, 1.0, margin, spacing});
-    Simulation<2> sim(std::move(particles), spec, standard_scheme(), options);
+    Channel c = mach3_channel(options);
+    const std::size_t n0 = c.particles.size(), row = c.row;
+    Simulation<2> sim(std::move(c.particles), c.spec, standard_scheme(), options);
     std::size_t lo = n0, hi = n0;
     sim.run_until(0.5, [&](const StepReport&) {
       lo = std::min(lo, sim.n_real());
