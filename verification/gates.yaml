@@ -82,3 +82,88 @@
   metric: mass
   max: 0.0
   reason: "particle masses never change: mass is exact"
+
+# The oblique wedge (issue 6): M = 3, theta = 20 deg, beta_exact = 37.764 deg (NACA 1135 weak
+# branch, reference::ObliqueShock), p2/p1 = 3.771, rho2/rho1 = 2.418. Measured 2026-12-14.
+# Resolution 50 runs in ~15 s of one core (accuracy); the middle of the ladder, 100, in ~3-5
+# minutes (slow).
+- id: wedge-2d-beta-50
+  case: wedge
+  dim: 2
+  resolution: 50
+  quantity: metric
+  metric: beta_error_deg
+  absolute: true
+  max: 0.5
+  reason: "|beta - beta_exact| <= 0.5 deg; measured 0.108 deg at 50, margin 0.39 deg"
+
+- id: wedge-2d-pressure-plateau-50
+  case: wedge
+  dim: 2
+  resolution: 50
+  quantity: metric
+  metric: p2_p1_error
+  absolute: true
+  max: 0.02
+  reason: "plateau p2/p1 within 2% of 3.771; measured -0.28% at 50, margin 1.7%"
+
+- id: wedge-2d-density-plateau-50
+  case: wedge
+  dim: 2
+  resolution: 50
+  quantity: metric
+  metric: rho2_rho1_error
+  absolute: true
+  max: 0.02
+  reason: "plateau rho2/rho1 within 2% of 2.418; measured -0.17% at 50, margin 1.8%"
+
+- id: wedge-2d-mass-balance-50
+  case: wedge
+  dim: 2
+  resolution: 50
+  quantity: conservation
+  metric: mass
+  max: 1.0e-12
+  reason: "M - M0 = inflow - outflow (boundary_spec.hpp) to round-off; measured 1.45e-14"
+
+- id: wedge-2d-energy-balance-50
+  case: wedge
+  dim: 2
+  resolution: 50
+  quantity: conservation
+  metric: energy
+  max: 1.0e-3
+  reason: "E - E0 - W = inflow - outflow to the integrator's error; measured 1.43e-4, margin 7x"
+
+- id: wedge-2d-beta-100
+  case: wedge
+  dim: 2
+  resolution: 100
+  quantity: metric
+  metric: beta_error_deg
+  absolute: true
+  max: 0.5
+  label: slow
+  reason: "the issue's gate at the middle resolution; measured 0.086 deg at 100, margin 0.41 deg"
+
+- id: wedge-2d-pressure-plateau-100
+  case: wedge
+  dim: 2
+  resolution: 100
+  quantity: metric
+  metric: p2_p1_error
+  absolute: true
+  max: 0.02
+  label: slow
+  reason: "plateau p2/p1 within 2%; measured -0.098% at 100, margin 1.9%"
+
+- id: wedge-2d-density-plateau-100
+  case: wedge
+  dim: 2
+  resolution: 100
+  quantity: metric
+  metric: rho2_rho1_error
+  absolute: true
+  max: 0.02
+  label: slow
+  reason: "plateau rho2/rho1 within 2%; measured -0.084% at 100, margin 1.9%"
