@@ -278,7 +278,6 @@ void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
   }
 
   apply_equation_of_state(particles_, IdealGas{scheme_.gamma}, 0, n_real_);
-  corner_fix(report);
   update_switches(particles_, n_real_, dt_since_previous, scheme_);
   if (spec_.extended() || ghosts_.size() > 0) update_boundary_blocks();
   compute_forces(particles_, n_real_, list_, box, scheme_, force_work_);
@@ -375,6 +374,9 @@ StepReport Simulation<Dim>::step(double t_stop) {
                                 + " is not after the current time " + std::to_string(state_.time));
   }
   if (spec_.open()) transfer(report);
+  // Between steps, on the state the integrator carries (v, u at the full step), so the reset
+  // persists; the evaluation of this step then takes p from the new u.
+  corner_fix(report);
   double dt = std::min(state_.dt_next, options_.dt_max);
   const bool last = dt >= remaining;
   if (last) dt = remaining;

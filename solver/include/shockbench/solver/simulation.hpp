@@ -28,8 +28,10 @@
 // P - P0 - I = F_in - F_out likewise, and E - E0 - W = F_in - F_out, with W the work of the
 // boundary blocks on the reals, sum m (v . a + du/dt) (which real-real pairs cancel) integrated
 // with the integrator's quadrature: it carries the p v A of the inflow and outflow pressure.
-// The corner fix is not conservative; its energy change is added to W so the balance stays a
-// check of the scheme (reported apart in corner_fix_energy()).
+// The corner fix (corner_fix.hpp) acts at the start of each step, on the full-step v and u with
+// the last evaluation's rho and p (inside the evaluation the closing kick would overwrite it). It
+// is not conservative; its energy change is added to W so the balance stays a check of the scheme
+// (reported apart in corner_fix_energy()).
 //
 // Restarts: every quantity that survives a step lives in the ParticleSet or in RunState, and the
 // step after each output (sync_point()) always rebuilds the neighbour lists. A run restarted from
