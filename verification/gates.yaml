@@ -167,3 +167,28 @@
   max: 0.02
   label: slow
   reason: "plateau rho2/rho1 within 2%; measured -0.084% at 100, margin 1.9%"
+
+# The Mach 3 wind tunnel with a step (issue 6): the pressure in the step's lower corner at t = 4
+# against the Rayleigh pitot ratio p02/p1 = 12.061 (NACA 1135 eq. 100, M = 3, gamma = 1.4).
+# Measured 2026-12-14: 11.69 (-3.1%) at 40, 11.93 (-1.1%) at 80, the middle of the ladder; the
+# 80 run takes ~9 minutes of one core (slow).
+- id: windtunnel-step-2d-pitot-80
+  case: windtunnel-step
+  dim: 2
+  resolution: 80
+  quantity: metric
+  metric: corner_pressure_error
+  absolute: true
+  max: 0.05
+  label: slow
+  reason: "corner pressure within 5% of the pitot value 12.06; measured 11.93 (-1.06%), margin 3.9%"
+
+- id: windtunnel-step-2d-mass-balance-80
+  case: windtunnel-step
+  dim: 2
+  resolution: 80
+  quantity: conservation
+  metric: mass
+  max: 1.0e-12
+  label: slow
+  reason: "M - M0 = inflow - outflow to round-off; measured 2.4e-14"
