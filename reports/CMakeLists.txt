@@ -18,3 +18,6 @@ set_tests_properties(reports_reading PROPERTIES LABELS unit TIMEOUT 300 ENVIRONM
 add_test(NAME reports_html_chromium COMMAND ${SHOCKBENCH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_render_chromium.py)
 set_tests_properties(reports_html_chromium PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 1200
                      ENVIRONMENT "${SHOCKBENCH_REPORTS_ENV}")
+
+add_test(NAME reports_flow_contours COMMAND ${SHOCKBENCH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_flow_contours.py)
+set_tests_properties(reports_flow_contours PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "${SHOCKBENCH_REPORTS_ENV}")
