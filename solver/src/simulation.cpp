@@ -213,6 +213,7 @@ void Simulation<Dim>::corner_fix(StepReport& report) {
   const double change = after.total() - before.total();
   corner_energy_ += change;
   state_.boundary_work += change;
+  impulse_ += after.momentum - before.momentum;  // the fix rescales speeds: a boundary source
 }
 
 template <int Dim>

@@ -18,6 +18,7 @@ Case:
   corner_fix: false      # Woodward & Colella's entropy fix at the step's top corner (corner_fix.hpp)
   corner_fix_mode: density
   corner_fix_radius: 1.5 # in smoothing lengths
+  corner_fix_entropy: normal_shock  # reference entropy: behind the normal shock, or the inflow's
 Resolution:
   default: 40
   ladder_2d: [40, 80, 160]

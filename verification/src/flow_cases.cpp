@@ -1,6 +1,7 @@
 #include <cmath>
 #include <numbers>
 
+#include <shockbench/reference/oblique_shock.hpp>
 #include <shockbench/solver/kernel_type.hpp>
 #include <shockbench/solver/lattice.hpp>
 #include <shockbench/verification/flow_cases.hpp>
@@ -124,7 +125,15 @@ FlowSetup flow_setup(ParameterSet& p, const sv::Scheme& scheme,
             ? sv::CornerFixMode::density
             : sv::CornerFixMode::internal_energy;
     b.corner_fix.corners = {sv::Vec<2>(g.step_x, g.step_height)};
-    b.corner_fix.reference_entropy = sv::entropy_function(g.p1, g.rho1, g.gamma);
+    // W&C reset to the entropy of the zone upstream of the corner: gas that crossed the normal
+    // part of the bow shock (normal_shock), or, literally the inflow's (inflow).
+    const double a1 = sv::entropy_function(g.p1, g.rho1, g.gamma);
+    const auto ns = reference::normal_shock(g.mach, g.gamma);
+    b.corner_fix.reference_entropy =
+        p.choice("Case", "corner_fix_entropy", {"normal_shock", "inflow"}, "normal_shock")
+                == "normal_shock"
+            ? a1 * ns.p2_p1 / std::pow(ns.rho2_rho1, g.gamma)
+            : a1;
   }
   try {
     b.validate();

@@ -30,8 +30,8 @@
 // with the integrator's quadrature: it carries the p v A of the inflow and outflow pressure.
 // The corner fix (corner_fix.hpp) acts at the start of each step, on the full-step v and u with
 // the last evaluation's rho and p (inside the evaluation the closing kick would overwrite it). It
-// is not conservative; its energy change is added to W so the balance stays a check of the scheme
-// (reported apart in corner_fix_energy()).
+// is not conservative; its energy change is added to W and its momentum change to I, so the
+// balances stay a check of the scheme (the energy reported apart in corner_fix_energy()).
 //
 // Restarts: every quantity that survives a step lives in the ParticleSet or in RunState, and the
 // step after each output (sync_point()) always rebuilds the neighbour lists. A run restarted from

@@ -11,7 +11,9 @@
 //   wedge:            mach (3), theta_deg (20), x_ramp (0.25), length (2), height (1)
 //   windtunnel_step:  mach (3), step_x (0.6), step_height (0.2), length (3), height (1),
 //                     corner_fix (false), corner_fix_mode (density | internal_energy),
-//                     corner_fix_radius (1.5, in smoothing lengths)
+//                     corner_fix_radius (1.5, in smoothing lengths), corner_fix_entropy
+//                     (normal_shock: the entropy behind the normal shock, that of the gas arriving
+//                     at the corner; inflow: the free stream's)
 //   both:             margin_rows (5): outflow margin in lattice rows
 // InitialConditions: gamma, rho, p (the inflow and initial state; speed = mach * c).
 
