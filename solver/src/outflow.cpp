@@ -59,7 +59,8 @@ BoundaryFlux<Dim> OutflowBoundary<Dim>::remove(ParticleSet<Dim>& particles, std:
 
 template <int Dim>
 std::size_t OutflowBoundary<Dim>::make_ghosts(ParticleSet<Dim>& particles, std::size_t n_real,
-                                              double reach) {
+                                              double reach,
+                                              const std::function<bool(const Vec<Dim>&)>& accept) {
   if (n_real > particles.size()) {
     throw std::invalid_argument("outflow ghosts: n_real exceeds the particle count");
   }
@@ -72,7 +73,13 @@ std::size_t OutflowBoundary<Dim>::make_ghosts(ParticleSet<Dim>& particles, std::
     // A particle beyond the plane (it crossed during a step; the next remove() takes it) is no
     // parent: its copy would land among the layer's own.
     const double distance = sign_ * (exit_ - particles.x[i][axis]);
-    if (distance >= 0.0 && distance < L) parent_.push_back(i);
+    if (!(distance >= 0.0 && distance < L)) continue;
+    if (accept) {
+      Vec<Dim> x = particles.x[i];
+      x[axis] += shift_;
+      if (!accept(x)) continue;
+    }
+    parent_.push_back(i);
   }
   offset_ = particles.size();
   particles.resize(offset_ + parent_.size());

@@ -108,7 +108,21 @@ void Simulation<Dim>::make_boundary_blocks(StepReport& report) {
         report.ghosts += polygon_ghosts_.make(particles_, particles_.size(), spec_.bodies, reach);
       }
     }
-    for (auto& o : outflows_) report.ghosts += o.make_ghosts(particles_, n_real_, reach);
+    std::function<bool(const Vec<Dim>&)> outside_bodies;
+    if constexpr (Dim == 2) {
+      // A wall crossing the exit at an angle (the wedge's ramp) would get shifted copies inside.
+      if (!spec_.bodies.empty()) {
+        outside_bodies = [this](const Vec<2>& x) {
+          for (const auto& b : spec_.bodies) {
+            if (inside(b, x)) return false;
+          }
+          return true;
+        };
+      }
+    }
+    for (auto& o : outflows_) {
+      report.ghosts += o.make_ghosts(particles_, n_real_, reach, outside_bodies);
+    }
   }
   box_offset_ = particles_.size();
   if (spec_.walls.has_walls()) {

@@ -38,6 +38,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -80,7 +81,10 @@ class OutflowBoundary {
   // number of ghosts. A real particle beyond the deletion plane (one that crossed it during a
   // step, awaiting the next remove()) gets no ghost. Throws std::invalid_argument if reach is
   // not finite and > 0.
-  std::size_t make_ghosts(ParticleSet<Dim>& particles, std::size_t n_real, double reach);
+  // With `accept`, a ghost whose position it rejects is not made (a driver drops the copies that
+  // an inclined wall crossing the exit would put inside a body; called at make time only).
+  std::size_t make_ghosts(ParticleSet<Dim>& particles, std::size_t n_real, double reach,
+                          const std::function<bool(const Vec<Dim>&)>& accept = {});
 
   // Refreshes the ghosts from their parents (every field, position shifted by L). No
   // allocation. Throws std::logic_error if the set no longer holds the block make_ghosts wrote.

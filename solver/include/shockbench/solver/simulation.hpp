@@ -21,8 +21,9 @@
 // real particle is beyond an exit plane (no integrator scratch is alive then); the step rebuilds
 // the lists. Joined particles start with a = 0 and du/dt = 0 (the inflow state is uniform).
 // Boundary blocks, in the order of inflow.hpp except that the outflow layer comes after the
-// polygon images and gets none itself (an inclined wall crossing the exit, like the wedge's ramp,
-// would put shifted outflow copies inside the body; only margin particles see the difference):
+// polygon images and gets none itself, and its copies that would land inside a body are dropped
+// (an inclined wall crossing the exit, like the wedge's ramp, would put shifted copies inside the
+// body; their extra density blocked the post-shock flow at the exit for theta = 30 deg):
 //   reals | inflow buffer | polygon images (parents: reals, buffer) | outflow layers | box images
 // Balance with open faces: M - M0 = F_in - F_out (the mass of the joined and removed particles),
 // P - P0 - I = F_in - F_out likewise, and E - E0 - W = F_in - F_out, with W the work of the
