@@ -105,7 +105,7 @@
   metric: p2_p1_error
   absolute: true
   max: 0.02
-  reason: "plateau p2/p1 within 2% of 3.771; measured -0.28% at 50, margin 1.7%"
+  reason: "plateau p2/p1 within 2% of 3.771; measured -0.27% at 50, margin 1.7%"
 
 - id: wedge-2d-density-plateau-50
   case: wedge
@@ -115,7 +115,7 @@
   metric: rho2_rho1_error
   absolute: true
   max: 0.02
-  reason: "plateau rho2/rho1 within 2% of 2.418; measured -0.17% at 50, margin 1.8%"
+  reason: "plateau rho2/rho1 within 2% of 2.418; measured -0.16% at 50, margin 1.8%"
 
 - id: wedge-2d-mass-balance-50
   case: wedge
@@ -124,7 +124,7 @@
   quantity: conservation
   metric: mass
   max: 1.0e-12
-  reason: "M - M0 = inflow - outflow (boundary_spec.hpp) to round-off; measured 1.45e-14"
+  reason: "M - M0 = inflow - outflow (boundary_spec.hpp) to round-off; measured 1.47e-14"
 
 - id: wedge-2d-energy-balance-50
   case: wedge
@@ -133,7 +133,7 @@
   quantity: conservation
   metric: energy
   max: 1.0e-3
-  reason: "E - E0 - W = inflow - outflow to the integrator's error; measured 1.43e-4, margin 7x"
+  reason: "E - E0 - W = inflow - outflow to the integrator's error; measured 1.33e-4, margin 7x"
 
 - id: wedge-2d-beta-100
   case: wedge
