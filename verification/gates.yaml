@@ -248,3 +248,113 @@
   metric: mass
   max: 1.0e-14
   reason: "the integrator never changes masses and the scatter's own drift (2e-16) is booked apart; measured 0"
+
+# The oblique wedge (issue 6): M = 3, theta = 20 deg, beta_exact = 37.764 deg (NACA 1135 weak
+# branch, reference::ObliqueShock), p2/p1 = 3.771, rho2/rho1 = 2.418. Measured 2026-12-14.
+# Resolution 50 runs in ~15 s of one core (accuracy); the middle of the ladder, 100, in ~3-5
+# minutes (slow).
+- id: wedge-2d-beta-50
+  case: wedge
+  dim: 2
+  resolution: 50
+  quantity: metric
+  metric: beta_error_deg
+  absolute: true
+  max: 0.5
+  reason: "|beta - beta_exact| <= 0.5 deg; measured 0.108 deg at 50, margin 0.39 deg"
+
+- id: wedge-2d-pressure-plateau-50
+  case: wedge
+  dim: 2
+  resolution: 50
+  quantity: metric
+  metric: p2_p1_error
+  absolute: true
+  max: 0.02
+  reason: "plateau p2/p1 within 2% of 3.771; measured -0.27% at 50, margin 1.7%"
+
+- id: wedge-2d-density-plateau-50
+  case: wedge
+  dim: 2
+  resolution: 50
+  quantity: metric
+  metric: rho2_rho1_error
+  absolute: true
+  max: 0.02
+  reason: "plateau rho2/rho1 within 2% of 2.418; measured -0.16% at 50, margin 1.8%"
+
+- id: wedge-2d-mass-balance-50
+  case: wedge
+  dim: 2
+  resolution: 50
+  quantity: conservation
+  metric: mass
+  max: 1.0e-12
+  reason: "M - M0 = inflow - outflow (boundary_spec.hpp) to round-off; measured 1.47e-14"
+
+- id: wedge-2d-energy-balance-50
+  case: wedge
+  dim: 2
+  resolution: 50
+  quantity: conservation
+  metric: energy
+  max: 1.0e-3
+  reason: "E - E0 - W = inflow - outflow to the integrator's error; measured 1.33e-4, margin 7x"
+
+- id: wedge-2d-beta-100
+  case: wedge
+  dim: 2
+  resolution: 100
+  quantity: metric
+  metric: beta_error_deg
+  absolute: true
+  max: 0.5
+  label: slow
+  reason: "the issue's gate at the middle resolution; measured 0.086 deg at 100, margin 0.41 deg"
+
+- id: wedge-2d-pressure-plateau-100
+  case: wedge
+  dim: 2
+  resolution: 100
+  quantity: metric
+  metric: p2_p1_error
+  absolute: true
+  max: 0.02
+  label: slow
+  reason: "plateau p2/p1 within 2%; measured -0.098% at 100, margin 1.9%"
+
+- id: wedge-2d-density-plateau-100
+  case: wedge
+  dim: 2
+  resolution: 100
+  quantity: metric
+  metric: rho2_rho1_error
+  absolute: true
+  max: 0.02
+  label: slow
+  reason: "plateau rho2/rho1 within 2%; measured -0.084% at 100, margin 1.9%"
+
+# The Mach 3 wind tunnel with a step (issue 6): the pressure in the step's lower corner at t = 4
+# against the Rayleigh pitot ratio p02/p1 = 12.061 (NACA 1135 eq. 100, M = 3, gamma = 1.4).
+# Measured 2026-12-14: 11.69 (-3.1%) at 40, 11.93 (-1.1%) at 80, the middle of the ladder; the
+# 80 run takes ~9 minutes of one core (slow).
+- id: windtunnel-step-2d-pitot-80
+  case: windtunnel-step
+  dim: 2
+  resolution: 80
+  quantity: metric
+  metric: corner_pressure_error
+  absolute: true
+  max: 0.05
+  label: slow
+  reason: "corner pressure within 5% of the pitot value 12.06; measured 11.93 (-1.06%), margin 3.9%"
+
+- id: windtunnel-step-2d-mass-balance-80
+  case: windtunnel-step
+  dim: 2
+  resolution: 80
+  quantity: conservation
+  metric: mass
+  max: 1.0e-12
+  label: slow
+  reason: "M - M0 = inflow - outflow to round-off; measured 2.4e-14"

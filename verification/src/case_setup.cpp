@@ -188,7 +188,7 @@ PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& re
   s.case_name = request.case_name;
   s.variant = request.variant;
   s.variant_description = library.variant_description(request.variant);
-  s.problem = p.choice("Case", "problem", {"sod", "sedov", "noh"});
+  s.problem = p.choice("Case", "problem", {"sod", "sedov", "noh", "wedge", "windtunnel_step"});
   s.description = p.text("Case", "description", "");
   s.dim = Dim;
   case_dims(p);
@@ -230,6 +230,23 @@ PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& re
   if (s.problem == "sedov") out.initial = sedov_initial<Dim>(p, s);
   if (s.problem == "noh") out.initial = noh_initial<Dim>(p, s);
   out.regularization = read_regularization<Dim>(p, s.scheme.kernel, s.scheme.eta, s.resolution);
+  out.boundary = out.initial.boundary;
+  if (is_flow_problem(s.problem)) {
+    if constexpr (Dim == 2) {
+      FlowSetup f = flow_setup(p, s.scheme, s.options, s.resolution, s.problem);
+      out.initial = std::move(f.initial);
+      out.boundary = std::move(f.boundary);
+      out.flow = f.geometry;
+    } else {
+      throw ParameterError("--dim: case " + request.case_name + " runs in 2 dimensions only");
+    }
+  }
+  if (out.regularization && out.flow) {
+    // The regularization lattice knows the box faces only: it would put particles inside bodies
+    // and in the inflow buffer. Refused until it learns them (issue of the flow cases).
+    throw ParameterError("variant " + request.variant + ": regularization is not available yet for "
+                         "the flow cases (bodies, inflow and outflow); use a variant without it");
+  }
   p.check_all_used();
   return out;
 }
@@ -238,6 +255,10 @@ template <int Dim>
 ExactSolution exact_solution_of(const PreparedCase<Dim>& prepared) {
   ParameterSet p = prepared.parameters;  // a copy: reading marks keys, nothing else changes
   const std::string& problem = prepared.settings.problem;
+  if (is_flow_problem(problem)) {
+    throw ParameterError("case " + prepared.settings.case_name + ": problem " + problem
+                         + " has no exact solution");
+  }
   const double gamma = prepared.settings.scheme.gamma;
   if (problem == "sod") {
     ref::RiemannProblem r;

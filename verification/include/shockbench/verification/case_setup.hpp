@@ -15,6 +15,7 @@
 #include <shockbench/verification/case_library.hpp>
 #include <shockbench/verification/error_norms.hpp>
 #include <shockbench/verification/exact_solution.hpp>
+#include <shockbench/verification/flow_cases.hpp>
 #include <shockbench/verification/parameter_set.hpp>
 
 namespace shockbench::verification {
@@ -52,7 +53,9 @@ struct PreparedCase {
   solver::InitialConditions<Dim> initial;
   // Regularized SPH: set when the Regularization section enables it (case_regularization.hpp).
   std::optional<solver::RegularizationPlan<Dim>> regularization;
-  ParameterSet parameters;  // the resolved configuration, every key read
+  solver::BoundarySpec<Dim> boundary;  // initial.boundary, plus open faces and bodies if any
+  std::optional<FlowGeometry> flow;    // the flow cases past bodies (flow_cases.hpp)
+  ParameterSet parameters;             // the resolved configuration, every key read
 };
 
 // The dimension a request runs in (the case's first if the request says 0); throws
@@ -64,6 +67,7 @@ template <int Dim>
 PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& request);
 
 // The exact solution of a prepared case (Riemann for sod, Sedov, Noh) with the case's states.
+// Throws ParameterError for the flow cases (they have none: is_flow_problem).
 template <int Dim>
 ExactSolution exact_solution_of(const PreparedCase<Dim>& prepared);
 
