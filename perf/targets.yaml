@@ -21,29 +21,54 @@ targets:
     unit: ns/pair
     max: 1.5
 
-  # bench_neighbours: build + lists from random order sorted by cell, open cube, 1e6 particles.
-  - label: neighbour search, 3D, 1e6 particles, ~56 neighbours
-    benchmark: CellListBuildAndLists/3D/N:1000000/order:2/periodic:0/shape:0
+  # bench_neighbours: build + lists at N = 1e6 (a perturbed lattice, h = 1.2 dx, support 2h) in
+  # an open cube, timed in process CPU time (one thread), from random memory order (order:1) and
+  # from the same particles sorted by cell (order:2: how the solver keeps them, sorting at every
+  # rebuild). The nanoflann baseline runs on the same input in the same record.
+  - label: neighbour search, 3D, 1e6 particles, ~58 neighbours, random order
+    benchmark: CellListBuildAndLists/3D/N:1000000/order:1/periodic:0/shape:0/process_time
     quantity: s_per_particle
     scale: 1.0e9
     unit: ns/particle
     max: 250
-  - label: neighbour search, 2D, 1e6 particles, ~18 neighbours
-    benchmark: CellListBuildAndLists/2D/N:1000000/order:2/periodic:0/shape:0
+  - label: neighbour search, 3D, 1e6 particles, ~58 neighbours, sorted by cell
+    benchmark: CellListBuildAndLists/3D/N:1000000/order:2/periodic:0/shape:0/process_time
+    quantity: s_per_particle
+    scale: 1.0e9
+    unit: ns/particle
+    max: 250
+  - label: neighbour search, 2D, 1e6 particles, ~19 neighbours, random order
+    benchmark: CellListBuildAndLists/2D/N:1000000/order:1/periodic:0/shape:0/process_time
     quantity: s_per_particle
     scale: 1.0e9
     unit: ns/particle
     max: 80
-  - label: cell list against nanoflann's k-d tree, 3D, 1e6 particles (same run)
-    benchmark: CellListBuildAndLists/3D/N:1000000/order:2/periodic:0/shape:0
-    baseline: KdTreeBuildAndLists/3D/N:1000000/order:2/periodic:0/shape:0
+  - label: neighbour search, 2D, 1e6 particles, ~19 neighbours, sorted by cell
+    benchmark: CellListBuildAndLists/2D/N:1000000/order:2/periodic:0/shape:0/process_time
+    quantity: s_per_particle
+    scale: 1.0e9
+    unit: ns/particle
+    max: 80
+  - label: cell list against nanoflann's k-d tree, 3D, 1e6 particles, random order (same run)
+    benchmark: CellListBuildAndLists/3D/N:1000000/order:1/periodic:0/shape:0/process_time
+    baseline: KdTreeBuildAndLists/3D/N:1000000/order:1/periodic:0/shape:0/process_time
+    quantity: s_per_particle
+    min_speedup: 8
+  - label: cell list against nanoflann's k-d tree, 3D, 1e6 particles, sorted by cell (same run)
+    benchmark: CellListBuildAndLists/3D/N:1000000/order:2/periodic:0/shape:0/process_time
+    baseline: KdTreeBuildAndLists/3D/N:1000000/order:2/periodic:0/shape:0/process_time
+    quantity: s_per_particle
+    min_speedup: 8
+  - label: cell list against nanoflann's k-d tree, 2D, 1e6 particles, sorted by cell (same run)
+    benchmark: CellListBuildAndLists/2D/N:1000000/order:2/periodic:0/shape:0/process_time
+    baseline: KdTreeBuildAndLists/2D/N:1000000/order:2/periodic:0/shape:0/process_time
     quantity: s_per_particle
     min_speedup: 8
 
-  # bench_step is not written yet: set its run name here when it lands (counter seconds per
-  # particle-step on the 3D Sedov lattice, ~1.7e5 particles, ~58 neighbours).
-  - label: full step, 3D Sedov lattice (~1.7e5 particles, ~58 neighbours)
-    benchmark: FullStep/sedov/3D
+  # bench_step: one Simulation<3>::step of the standard variant on the 3D Sedov lattice (55^3 =
+  # 166375 particles, ~58 neighbours within 2h), process CPU time, one thread.
+  - label: full step, 3D Sedov lattice (166375 particles, ~58 neighbours), standard
+    benchmark: FullStep/sedov/3D/standard/process_time
     quantity: s_per_particle_step
     scale: 1.0e6
     unit: µs/particle-step

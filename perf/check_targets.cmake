@@ -1,0 +1,33 @@
+# Checks that every benchmark and baseline named in perf/targets.yaml is a run name of one of the
+# suites (as `--benchmark_list_tests` prints it, with Google Benchmark's /process_time or
+# /real_time suffix): a target whose name drifted would show "no data yet" for ever.
+#   cmake -DTARGETS=perf/targets.yaml "-DSUITES=bench_a|bench_b" -P check_targets.cmake
+string(REPLACE "|" ";" suites "${SUITES}")
+set(names "\n")
+foreach(suite IN LISTS suites)
+  execute_process(COMMAND ${suite} --benchmark_list_tests OUTPUT_VARIABLE out
+                  RESULT_VARIABLE status)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "${suite} --benchmark_list_tests failed (${status})")
+  endif()
+  string(APPEND names "${out}\n")
+endforeach()
+file(STRINGS ${TARGETS} lines REGEX "^[ -]*(benchmark|baseline):")
+set(missing "")
+set(count 0)
+foreach(line IN LISTS lines)
+  string(REGEX REPLACE "^[ -]*(benchmark|baseline):[ ]*" "" name "${line}")
+  string(STRIP "${name}" name)
+  math(EXPR count "${count} + 1")
+  string(FIND "${names}" "\n${name}\n" at)
+  if(at EQUAL -1)
+    string(APPEND missing "\n  ${name}")
+  endif()
+endforeach()
+if(count EQUAL 0)
+  message(FATAL_ERROR "${TARGETS} names no benchmark")
+endif()
+if(missing)
+  message(FATAL_ERROR "${TARGETS}: no suite has a benchmark named${missing}")
+endif()
+message(STATUS "${count} target names found among the suites' benchmarks")
