@@ -265,10 +265,12 @@ void CellList<Dim>::build(const ParticleSet<Dim>& particles, const Box<Dim>& box
   for (std::size_t c = 0; c < cell_count_; ++c) cell_start_[c + 1] += cell_start_[c];
   cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
   order_.resize(n);
+  position_of_.resize(n);
   bool identity = true;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t k = cursor_[cell_of_[i]]++;
     order_[k] = i;
+    position_of_[i] = k;  // here, in input order, a streaming write (in the cell loop: random)
     identity = identity && k == i;
   }
   sorted_ = identity;
@@ -285,7 +287,14 @@ void CellList<Dim>::build(const ParticleSet<Dim>& particles, const Box<Dim>& box
   cell_r2_.resize(cell_count_);
   x0_.resize(n);
   h0_.resize(n);
-  position_of_.resize(sorted_ ? 0 : n);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < sn; ++i) {  // in input order: streaming, not scattered
+    x0_[std::size_t(i)] = x[std::size_t(i)];
+    h0_[std::size_t(i)] = h[std::size_t(i)];
+  }
+  // How far ahead the cell loop prefetches the particles it reads (scattered in memory unless
+  // the input is sorted by cell).
+  constexpr std::uint32_t kAhead = 16;
   const float up = static_cast<float>(1.0 + kPruneSlack);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t sc = 0; sc < static_cast<std::ptrdiff_t>(cell_count_); ++sc) {
@@ -298,6 +307,10 @@ void CellList<Dim>::build(const ParticleSet<Dim>& particles, const Box<Dim>& box
     }
     float m = 0.0f;
     for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+      if (!sorted_ && k + kAhead < n) {
+        __builtin_prefetch(&x[order_[k + kAhead]]);
+        __builtin_prefetch(&h[order_[k + kAhead]]);
+      }
       const std::size_t i = order_[k];
       const Vec<Dim> w = box_.wrap(x[i]);
       for (int d = 0; d < Dim; ++d)
@@ -306,9 +319,6 @@ void CellList<Dim>::build(const ParticleSet<Dim>& particles, const Box<Dim>& box
       r2_[k] = static_cast<float>(r * r);
       m = std::max(m, r2_[k]);
       id_[k] = static_cast<std::uint32_t>(i);
-      x0_[i] = x[i];
-      h0_[i] = h[i];
-      if (!sorted_) position_of_[i] = k;
     }
     cell_r2_[cell] = m * up;
   }

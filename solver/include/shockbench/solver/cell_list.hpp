@@ -171,7 +171,7 @@ class CellList {
   std::vector<std::uint32_t> cell_of_;       // cell of particle i (input order)
   std::vector<double> partial_h_;            // per-chunk statistics (thread-count independent)
   std::vector<std::size_t> order_;           // k -> particle
-  std::vector<std::size_t> position_of_;     // particle -> k (only when !sorted_)
+  std::vector<std::size_t> position_of_;     // particle -> k (used only when !sorted_)
   std::array<std::vector<float>, Dim> rel_;  // position relative to its cell's corner
   std::vector<float> r2_;                    // interaction radius^2
   std::vector<std::uint32_t> id_;            // particle index as stored in the lists
