@@ -21,48 +21,50 @@ targets:
     unit: ns/pair
     max: 1.5
 
-  # bench_neighbours: build + lists at N = 1e6 (a perturbed lattice, h = 1.2 dx, support 2h) in
-  # an open cube, timed in process CPU time (one thread), from random memory order (order:1) and
-  # from the same particles sorted by cell (order:2: how the solver keeps them, sorting at every
-  # rebuild). The nanoflann baseline runs on the same input in the same record.
+  # bench_neighbours: build + lists at N = 1e6 exactly (100^3, 1000^2; a perturbed lattice, h =
+  # 1.2 dx, support 2h) in an open cube, from random memory order (order:1) and from the same
+  # particles sorted by cell (order:2: how the solver keeps them, sorting at every rebuild). The
+  # quantity is CPU time per iteration (one thread: robust against other jobs on the machine;
+  # the benchmark's own counters follow wall time), scale 1e-6 turns ns per 1e6 particles into
+  # ns/particle. The nanoflann baseline runs on the same input in the same record.
   - label: neighbour search, 3D, 1e6 particles, ~58 neighbours, random order
-    benchmark: CellListBuildAndLists/3D/N:1000000/order:1/periodic:0/shape:0/process_time
-    quantity: s_per_particle
-    scale: 1.0e9
+    benchmark: CellListBuildAndLists/3D/N:1000000/order:1/periodic:0/shape:0/real_time
+    quantity: cpu_time
+    scale: 1.0e-6
     unit: ns/particle
     max: 250
   - label: neighbour search, 3D, 1e6 particles, ~58 neighbours, sorted by cell
-    benchmark: CellListBuildAndLists/3D/N:1000000/order:2/periodic:0/shape:0/process_time
-    quantity: s_per_particle
-    scale: 1.0e9
+    benchmark: CellListBuildAndLists/3D/N:1000000/order:2/periodic:0/shape:0/real_time
+    quantity: cpu_time
+    scale: 1.0e-6
     unit: ns/particle
     max: 250
   - label: neighbour search, 2D, 1e6 particles, ~19 neighbours, random order
-    benchmark: CellListBuildAndLists/2D/N:1000000/order:1/periodic:0/shape:0/process_time
-    quantity: s_per_particle
-    scale: 1.0e9
+    benchmark: CellListBuildAndLists/2D/N:1000000/order:1/periodic:0/shape:0/real_time
+    quantity: cpu_time
+    scale: 1.0e-6
     unit: ns/particle
     max: 80
   - label: neighbour search, 2D, 1e6 particles, ~19 neighbours, sorted by cell
-    benchmark: CellListBuildAndLists/2D/N:1000000/order:2/periodic:0/shape:0/process_time
-    quantity: s_per_particle
-    scale: 1.0e9
+    benchmark: CellListBuildAndLists/2D/N:1000000/order:2/periodic:0/shape:0/real_time
+    quantity: cpu_time
+    scale: 1.0e-6
     unit: ns/particle
     max: 80
   - label: cell list against nanoflann's k-d tree, 3D, 1e6 particles, random order (same run)
-    benchmark: CellListBuildAndLists/3D/N:1000000/order:1/periodic:0/shape:0/process_time
-    baseline: KdTreeBuildAndLists/3D/N:1000000/order:1/periodic:0/shape:0/process_time
-    quantity: s_per_particle
+    benchmark: CellListBuildAndLists/3D/N:1000000/order:1/periodic:0/shape:0/real_time
+    baseline: KdTreeBuildAndLists/3D/N:1000000/order:1/periodic:0/shape:0/real_time
+    quantity: cpu_time
     min_speedup: 8
   - label: cell list against nanoflann's k-d tree, 3D, 1e6 particles, sorted by cell (same run)
-    benchmark: CellListBuildAndLists/3D/N:1000000/order:2/periodic:0/shape:0/process_time
-    baseline: KdTreeBuildAndLists/3D/N:1000000/order:2/periodic:0/shape:0/process_time
-    quantity: s_per_particle
+    benchmark: CellListBuildAndLists/3D/N:1000000/order:2/periodic:0/shape:0/real_time
+    baseline: KdTreeBuildAndLists/3D/N:1000000/order:2/periodic:0/shape:0/real_time
+    quantity: cpu_time
     min_speedup: 8
   - label: cell list against nanoflann's k-d tree, 2D, 1e6 particles, sorted by cell (same run)
-    benchmark: CellListBuildAndLists/2D/N:1000000/order:2/periodic:0/shape:0/process_time
-    baseline: KdTreeBuildAndLists/2D/N:1000000/order:2/periodic:0/shape:0/process_time
-    quantity: s_per_particle
+    benchmark: CellListBuildAndLists/2D/N:1000000/order:2/periodic:0/shape:0/real_time
+    baseline: KdTreeBuildAndLists/2D/N:1000000/order:2/periodic:0/shape:0/real_time
+    quantity: cpu_time
     min_speedup: 8
 
   # bench_step: one Simulation<3>::step of the standard variant on the 3D Sedov lattice (55^3 =

@@ -223,7 +223,7 @@ void register_dim(const std::string& dim) {
         ->ArgsProduct(args)
         ->ArgNames(kArgNames)
         ->Unit(benchmark::kMillisecond)
-        ->MeasureProcessCPUTime();
+        ->UseRealTime();
   };
   const std::vector<std::vector<std::int64_t>> cell_args{kSizes, kOrders, {0, 1}, {0}};
   const std::vector<std::vector<std::int64_t>> open_args{kSizes, kOrders, {0}, {0}};
