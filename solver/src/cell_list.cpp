@@ -270,8 +270,13 @@ void CellList<Dim>::build(const ParticleSet<Dim>& particles, const Box<Dim>& box
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t k = cursor_[cell_of_[i]]++;
     order_[k] = i;
-    position_of_[i] = k;  // here, in input order, a streaming write (in the cell loop: random)
-    identity = identity && k == i;
+    // particle -> k, needed only for unsorted input: written here, in input order (a streaming
+    // write; in the cell loop it would be scattered), from the first particle out of place.
+    if (identity && k != i) {
+      identity = false;
+      for (std::size_t j = 0; j < i; ++j) position_of_[j] = j;
+    }
+    if (!identity) position_of_[i] = k;
   }
   sorted_ = identity;
   // Visit particles in index order when consecutive ones mostly share a cell (runs of four or
@@ -287,10 +292,12 @@ void CellList<Dim>::build(const ParticleSet<Dim>& particles, const Box<Dim>& box
   cell_r2_.resize(cell_count_);
   x0_.resize(n);
   h0_.resize(n);
+  if (!sorted_) {  // copied in input order (streaming); sorted input: in the cell loop below
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < sn; ++i) {  // in input order: streaming, not scattered
-    x0_[std::size_t(i)] = x[std::size_t(i)];
-    h0_[std::size_t(i)] = h[std::size_t(i)];
+    for (std::ptrdiff_t i = 0; i < sn; ++i) {
+      x0_[std::size_t(i)] = x[std::size_t(i)];
+      h0_[std::size_t(i)] = h[std::size_t(i)];
+    }
   }
   // How far ahead the cell loop prefetches the particles it reads (scattered in memory unless
   // the input is sorted by cell).
@@ -319,6 +326,10 @@ void CellList<Dim>::build(const ParticleSet<Dim>& particles, const Box<Dim>& box
       r2_[k] = static_cast<float>(r * r);
       m = std::max(m, r2_[k]);
       id_[k] = static_cast<std::uint32_t>(i);
+      if (sorted_) {
+        x0_[i] = x[i];
+        h0_[i] = h[i];
+      }
     }
     cell_r2_[cell] = m * up;
   }
