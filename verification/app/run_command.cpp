@@ -26,7 +26,8 @@ void add_run_command(CLI::App& app) {
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
       "run",
-      "Run one case (sod, sedov, noh) at one resolution with one variant, against its exact "
+      "Run one case (sod, sedov, noh, wedge, windtunnel-step) at one resolution with one variant, "
+      "against its exact "
       "solution.\nWrites OUT/<case>-<dim>d-<variant>-n<resolution>/ (snapshots, errors, "
       "conservation, run.json)\nand prints the error norms and conservation errors.");
   cmd->add_option("case", o->case_name, "Case name (see --list)");

@@ -125,8 +125,13 @@ SuitePlan plan_suite(const CaseLibrary& library, const SuiteSelection& selection
   }
 
   // The gates of the selection, and their runs.
+  // With no variants named, every gate of the selected cases belongs (the quick suite judges
+  // what CI judges, rsph gates included); with --variants, only theirs.
+  const bool any_variant = selection.variants.empty();
   auto selected = [&](const std::string& name, int dim, const std::string& variant) {
-    if (std::find(variants.begin(), variants.end(), variant) == variants.end()) return false;
+    if (!any_variant && std::find(variants.begin(), variants.end(), variant) == variants.end()) {
+      return false;
+    }
     for (const auto& [c, dims] : cases) {
       if (c == name && std::find(dims.begin(), dims.end(), dim) != dims.end()) return true;
     }

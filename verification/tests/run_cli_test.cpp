@@ -39,7 +39,8 @@ TEST_P(RunBadInput, GivesOneLineExitsWithTwoAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(
     Cli, RunBadInput,
     ::testing::Values(
-        BadInput{"nosuch", "case 'nosuch' is unknown (allowed: noh, sedov, sod)"},
+        BadInput{"nosuch",
+                 "case 'nosuch' is unknown (allowed: noh, sedov, sod, wedge, windtunnel-step)"},
         BadInput{"sod --resolution -5", "--resolution: -5 is out of range"},
         BadInput{"sod --resolution 0", "--resolution: 0 is out of range"},
         BadInput{"sod --set Scheme:cfl=1.0", "cfl = 1 is out of range"},

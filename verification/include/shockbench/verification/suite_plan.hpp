@@ -5,9 +5,9 @@
 //          (or the variants asked for): CI-sized
 //   full   every `ladder_<d>d` resolution of every case with every variant
 //
-// To these come the runs the suite's gates need (a gate belongs to a suite when its case and
-// variant are selected; the quick suite leaves out gates labelled slow), so that every gate of
-// the suite is judged on runs of the suite. Runs are listed once each, coarse to fine within a
+// To these come the runs the suite's gates need (a gate belongs to a suite when its case is
+// selected and, if variants are named, its variant; the quick suite leaves out gates labelled
+// slow), so that every gate of the suite is judged on runs of the suite. Runs are listed once each, coarse to fine within a
 // case, dimension and variant.
 
 #include <string>
