@@ -14,6 +14,18 @@ std::string number(double v) {
   return buffer;
 }
 
+// RFC 4180: a field with a comma, quote or line break is quoted, its quotes doubled (masks read
+// "x in [-0.4, 0.4]").
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
 }  // namespace
 
 std::string errors_csv(const std::vector<ErrorRow>& rows) {
@@ -21,11 +33,11 @@ std::string errors_csv(const std::vector<ErrorRow>& rows) {
       "case,variant,dim,resolution,field,weighting,profile,mask,n,h_mean,L1,L2,Linf,time,steps,"
       "wall_s\n";
   for (const auto& r : rows) {
-    out += r.case_name + "," + r.variant + "," + std::to_string(r.dim) + "," + number(r.resolution)
-           + "," + r.field + "," + r.weighting + "," + r.profile + "," + r.mask + ","
-           + std::to_string(r.n) + "," + number(r.h_mean) + "," + number(r.L1) + "," + number(r.L2)
-           + "," + number(r.Linf) + "," + number(r.time) + "," + std::to_string(r.steps) + ","
-           + number(r.wall_s) + "\n";
+    out += csv_field(r.case_name) + "," + csv_field(r.variant) + "," + std::to_string(r.dim) + ","
+           + number(r.resolution) + "," + csv_field(r.field) + "," + csv_field(r.weighting) + ","
+           + csv_field(r.profile) + "," + csv_field(r.mask) + "," + std::to_string(r.n) + ","
+           + number(r.h_mean) + "," + number(r.L1) + "," + number(r.L2) + "," + number(r.Linf) + ","
+           + number(r.time) + "," + std::to_string(r.steps) + "," + number(r.wall_s) + "\n";
   }
   return out;
 }

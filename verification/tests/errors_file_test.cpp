@@ -1,4 +1,6 @@
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -45,6 +47,40 @@ TEST(ErrorsFile, JsonRoundTripKeepsEveryFieldExactly) {
   EXPECT_EQ(header.substr(0, 20), "case,variant,dim,res");
   EXPECT_EQ(line.substr(0, 22), "sod,standard,1,400,rho");
   std::filesystem::remove_all(dir);
+}
+
+// Splits one CSV line by RFC 4180 (quoted fields, doubled quotes): the oracle for the writer.
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      fields.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+TEST(ErrorsFile, CsvQuotesAMaskWithCommasSoEveryRowKeepsItsColumns) {
+  ErrorRow r = sample_row();
+  r.mask = "x in [-0.4, 0.4]; jumps \"3h\"";
+  const std::string csv = errors_csv({r});
+  const std::string header = csv.substr(0, csv.find('\n'));
+  const std::string line =
+      csv.substr(header.size() + 1, csv.find('\n', header.size() + 1) - header.size() - 1);
+  const auto names = split_csv(header), fields = split_csv(line);
+  ASSERT_EQ(fields.size(), names.size()) << line;
+  EXPECT_EQ(fields[7], r.mask);
+  EXPECT_EQ(names[7], "mask");
+  EXPECT_EQ(fields[10], "0.0012345678901234567");
 }
 
 TEST(ErrorsFile, MissingOrMalformedFileNamesIt) {
