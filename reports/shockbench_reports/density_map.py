@@ -74,7 +74,25 @@ def shock_overlay(ax, kind, jumps, shock_radius=None, measured_radius=None):
     return handles
 
 
-def plot_density_map(snapshot, kind, out_png, title, shock_radius=None, measured_radius=None):
+def oblique_overlay(ax, oblique, hi_y):
+    """The wedge's attached shock: a line from the ramp tip at the exact angle, and the fitted one."""
+    handles = []
+    x0, beta_exact, beta, x_fit = oblique
+    for start, angle, colour, ls, label in (
+        (x0, beta_exact, "#FF3B30", "--", f"exact shock, β = {beta_exact:.3f}°"),
+        (x_fit, beta, "#FF00FF", ":", f"measured shock, β = {beta:.3f}°" if beta is not None else None),
+    ):
+        if start is None or angle is None:
+            continue
+        t = np.tan(np.radians(angle))
+        ax.plot([start, start + hi_y / t], [0.0, hi_y], color=colour, ls=ls, lw=1.3, zorder=5)
+        handles.append(Line2D([], [], color=colour, ls=ls, lw=1.3, label=label))
+    return handles
+
+
+def plot_density_map(
+    snapshot, kind, out_png, title, shock_radius=None, measured_radius=None, oblique=None
+):
     sel, how = select_slice(snapshot)
     pick = sel[style.subsample(len(sel))]
     x, y = snapshot.x[pick, 0], snapshot.x[pick, 1]
@@ -103,7 +121,7 @@ def plot_density_map(snapshot, kind, out_png, title, shock_radius=None, measured
             left=0.06, right=0.93, top=1 - 0.85 / height, bottom=0.75 / height, hspace=0.75 / (panel_h + 0.1)
         )
     else:
-        fig, axes = style.new_figure(1, panels, figsize=(5.4 * panels + 0.6, 5.6), squeeze=False)
+        fig, axes = style.new_figure(1, panels, figsize=(max(5.4 * panels + 0.6, 8.0), 5.6), squeeze=False)
         axes = axes[0]
         fig.subplots_adjust(left=0.06, right=0.935, top=0.86, bottom=0.14, wspace=0.32)
     vmin, vmax = np.percentile(rho, [0.2, 99.8])
@@ -126,7 +144,10 @@ def plot_density_map(snapshot, kind, out_png, title, shock_radius=None, measured
             sc, ax=ax, shrink=0.9 if not wide else 1.0, pad=0.02, fraction=0.046 if not wide else 0.02
         )
         cb.set_label(label)
-        handles = shock_overlay(ax, kind, snapshot.jumps, shock_radius, measured_radius)
+        if oblique is not None:
+            handles = oblique_overlay(ax, oblique, float(hi[1]))
+        else:
+            handles = shock_overlay(ax, kind, snapshot.jumps, shock_radius, measured_radius)
         ax.set_xlabel("x")
         ax.set_ylabel("y")
         ax.set_title(label)

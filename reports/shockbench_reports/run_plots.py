@@ -59,7 +59,18 @@ def draw_density_map(run, out_png):
     radius = run.metrics.get("shock_radius_exact") if isinstance(run.metrics, dict) else None
     measured = run.metrics.get("shock_radius") if isinstance(run.metrics, dict) else None
     num = lambda v: float(v) if isinstance(v, (int, float)) else None  # noqa: E731
-    return plot_density_map(snap, run.kind, out_png, run_title(run, snap), num(radius), num(measured))
+    m = run.metrics if isinstance(run.metrics, dict) else {}
+    oblique = None
+    if num(m.get("beta_exact_deg")) is not None and num(m.get("x_ramp")) is not None and not m.get("detached"):
+        oblique = (
+            num(m.get("x_ramp")),
+            num(m.get("beta_exact_deg")),
+            num(m.get("beta_deg")),
+            num(m.get("front_fit_x_at_floor")),
+        )
+    return plot_density_map(
+        snap, run.kind, out_png, run_title(run, snap), num(radius), num(measured), oblique=oblique
+    )
 
 
 def draw_conservation(runs, colour, out_png):

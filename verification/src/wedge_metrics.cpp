@@ -23,6 +23,7 @@ nlohmann::json wedge_metrics(const FlowGeometry& g, const solver::ParticleSet<2>
   m["theta_deg"] = g.theta_deg;
   m["theta_max_deg"] = ref::degrees(os.theta_max());
   m["mean_h"] = h;
+  m["x_ramp"] = g.x_ramp;  // the tip, where the exact shock starts (drawn on the report's map)
   if (theta > os.theta_max()) {
     // No attached oblique shock: a bow shock stands off the ramp's foot.
     m["detached"] = true;
