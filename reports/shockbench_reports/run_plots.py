@@ -54,6 +54,23 @@ def draw_profile(run, colour, out_png):
     )
 
 
+FLOW_PROBLEMS = ("wedge", "windtunnel-step")
+
+
+def is_flow_case(run):
+    """The flow cases past bodies have no exact profile along x or r: the report shows their
+    density contours instead (flow_contours.py)."""
+    info = run.info if isinstance(run.info, dict) else {}
+    return info.get("problem") in FLOW_PROBLEMS or info.get("case") in FLOW_PROBLEMS
+
+
+def draw_flow_contours(run, out_png):
+    from .flow_contours import render
+
+    render([run.folder], out_png)
+    return out_png
+
+
 def draw_density_map(run, out_png):
     snap = Snapshot(run.snapshot_path)
     radius = run.metrics.get("shock_radius_exact") if isinstance(run.metrics, dict) else None

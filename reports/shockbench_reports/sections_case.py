@@ -208,7 +208,19 @@ def run_card(run, colours, images, suite_dir):
         out.append("</article>")
         return "".join(out)
     cost = float(run.info.get("particles") or 1000)
-    if run.snapshot_path:
+    if run.snapshot_path and run_plots.is_flow_case(run):
+        out.append(
+            images.request(
+                f"{run.name}-contours.png",
+                run_plots.draw_flow_contours,
+                (run,),
+                f"Density contours of {run.name}",
+                "30 density contours (left) beside the particles coloured by density (right), as in "
+                "Woodward & Colella's figures.",
+                cost=cost,
+            )
+        )
+    if run.snapshot_path and not run_plots.is_flow_case(run):
         out.append(
             images.request(
                 f"{run.name}-profiles.png",
@@ -220,6 +232,7 @@ def run_card(run, colours, images, suite_dir):
                 cost=cost,
             )
         )
+    if run.snapshot_path:
         if run.dim and run.dim >= 2:
             out.append(
                 images.request(
