@@ -19,7 +19,6 @@
 #include <shockbench/verification/perf_dashboard_summary.hpp>
 #include <shockbench/verification/perf_history.hpp>
 #include <shockbench/verification/perf_targets.hpp>
-#include <shockbench/verification/process.hpp>
 
 namespace shockbench::app {
 namespace {
@@ -172,13 +171,9 @@ int run_dashboard(const DashboardCli& d) {
   print_targets(summary);
   std::cout << "wrote " << summary_file.string() << "\n";
   if (d.no_plots) return 0;
-  ver::ProcessOptions po;
-  po.stdout_to_stderr = true;
-  po.environment = {{"PYTHONPATH", reports_dir()}, {"MPLBACKEND", "Agg"}};
   const std::string python = python_interpreter();
-  const auto r = ver::run_process({python, "-m", "shockbench_reports", "dashboard", "--summary",
-                                   summary_file.string(), "--out", out.string()},
-                                  po);
+  const auto r =
+      run_reports_module({"dashboard", "--summary", summary_file.string(), "--out", out.string()});
   if (r.status != 0) {
     std::cerr << "shockbench perf dashboard: the dashboard script failed (" << python
               << " -m shockbench_reports dashboard, status " << r.status

@@ -1,6 +1,6 @@
 #pragma once
-// Where `shockbench perf` finds things by default. All defaults come from the build (compile
-// definitions set in verification/CMakeLists.txt) and can be overridden:
+// Where `shockbench perf` and `verify` find things by default. All defaults come from the build
+// (compile definitions set in verification/CMakeLists.txt) and can be overridden:
 //   history folder   --history DIR      default <source>/perf/history
 //   targets file     --targets FILE     default <source>/perf/targets.yaml
 //   dashboard output --out DIR          default <source>/out/perf-dashboard
@@ -13,8 +13,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
+
+#include <shockbench/verification/process.hpp>
 
 namespace shockbench::app {
 
@@ -40,6 +43,17 @@ inline std::string reports_dir() {
 inline std::string python_interpreter() {
   return environment_or("SHOCKBENCH_PYTHON", SHOCKBENCH_DEFAULT_PYTHON);
 }
+// Runs `python -m shockbench_reports ARGS...` with the build's interpreter and the reports
+// package on PYTHONPATH, drawing off screen; its standard output goes to our standard error.
+inline verification::ProcessResult run_reports_module(const std::vector<std::string>& args) {
+  verification::ProcessOptions po;
+  po.stdout_to_stderr = true;
+  po.environment = {{"PYTHONPATH", reports_dir()}, {"MPLBACKEND", "Agg"}};
+  std::vector<std::string> argv = {python_interpreter(), "-m", "shockbench_reports"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return verification::run_process(argv, po);
+}
+
 // The folder of the running executable, where the bench_* suites are built next to it.
 inline std::filesystem::path executable_dir() {
   std::error_code ec;

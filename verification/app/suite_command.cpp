@@ -18,7 +18,6 @@
 #include <shockbench/verification/golden.hpp>
 #include <shockbench/verification/machine_context.hpp>
 #include <shockbench/verification/parameter_set.hpp>
-#include <shockbench/verification/process.hpp>
 #include <shockbench/verification/suite_results.hpp>
 #include <shockbench/verification/suite_runner.hpp>
 #include <shockbench/verification/variant_comparison.hpp>
@@ -80,11 +79,8 @@ std::string read_gates_file(const std::string& path) {
 
 // Draws the report with the reports package; false (and a line on stderr) if it could not.
 bool draw_report(const fs::path& out) {
-  sv::ProcessOptions po;
-  po.environment = {{"PYTHONPATH", reports_dir()}, {"MPLBACKEND", "Agg"}};
-  po.stdout_to_stderr = true;
   const std::string python = python_interpreter();
-  const auto r = sv::run_process({python, "-m", "shockbench_reports", "report", out.string()}, po);
+  const auto r = run_reports_module({"report", out.string()});
   if (r.status != 0) {
     std::cerr << "shockbench: the report could not be drawn (" << python
               << " -m shockbench_reports report " << out.string() << " ended with status "

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <shockbench/verification/parameter_set.hpp>
+#include <shockbench/verification/text_hash.hpp>
 #include <shockbench/verification/text_input.hpp>
 
 namespace shockbench::verification {
@@ -298,16 +299,9 @@ std::vector<std::pair<std::string, std::string>> ParameterSet::resolved() const 
 }
 
 std::string ParameterSet::hash() const {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const auto& [k, v] : resolved()) {
-    for (char c : k + "=" + v + "\n") {
-      h ^= static_cast<unsigned char>(c);
-      h *= 1099511628211ull;
-    }
-  }
-  char buffer[17];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(h));
-  return buffer;
+  std::string text;
+  for (const auto& [k, v] : resolved()) text += k + "=" + v + "\n";
+  return fnv1a_hex(text);
 }
 
 }  // namespace shockbench::verification

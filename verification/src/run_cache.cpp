@@ -5,6 +5,7 @@
 
 #include <shockbench/verification/atomic_file.hpp>
 #include <shockbench/verification/run_cache.hpp>
+#include <shockbench/verification/text_hash.hpp>
 
 namespace shockbench::verification {
 namespace {
@@ -14,17 +15,6 @@ std::string slurp(const std::filesystem::path& p) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-std::string fnv(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
-  }
-  char b[17];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-  return b;
 }
 
 }  // namespace
@@ -57,7 +47,7 @@ RunCache::RunCache(std::filesystem::path root, CaseLibrary library)
 RunOutcome RunCache::get(const CaseRequest& request) {
   std::string key = stamp_;
   for (const auto& o : request.overrides) key += "|" + o;
-  const auto base = root_ / fnv(key);
+  const auto base = root_ / fnv1a_hex(key);
   const int dim = resolve_dimension(library_, request);
   const auto folder =
       base / run_folder_name(request.case_name, dim, request.variant, request.resolution);

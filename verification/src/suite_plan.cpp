@@ -1,11 +1,11 @@
 #include <algorithm>
-#include <cstdio>
 #include <map>
 #include <set>
 
 #include <shockbench/verification/case_run.hpp>
 #include <shockbench/verification/parameter_set.hpp>
 #include <shockbench/verification/suite_plan.hpp>
+#include <shockbench/verification/text_hash.hpp>
 
 namespace shockbench::verification {
 namespace {
@@ -16,17 +16,11 @@ std::string join(const std::vector<std::string>& items) {
   return out;
 }
 
+// The low 32 bits of FNV-1a over the items, each followed by '|'.
 std::string short_hash(const std::vector<std::string>& items) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
-  for (const auto& s : items) {
-    for (char c : s + "|") {
-      h ^= static_cast<unsigned char>(c);
-      h *= 1099511628211ull;
-    }
-  }
-  char b[9];
-  std::snprintf(b, sizeof b, "%08llx", static_cast<unsigned long long>(h & 0xffffffffull));
-  return b;
+  std::string text;
+  for (const auto& s : items) text += s + "|";
+  return fnv1a_hex(text).substr(8);
 }
 
 std::vector<int> case_dimensions(const CaseLibrary& library, const std::string& name) {
