@@ -21,9 +21,8 @@ namespace ref = shockbench::reference;
 // A cubic lattice on [0, 2] x [0, 1] outside the body, with rho(x), p(x) from `state`.
 template <typename State>
 sv::ParticleSet<2> painted(const FlowGeometry& g, State state) {
-  const auto lattice =
-      sv::make_lattice<2>(sv::LatticeType::cubic, sv::Vec<2>(0, 0), sv::Vec<2>(g.length, g.height),
-                          g.spacing);
+  const auto lattice = sv::make_lattice<2>(sv::LatticeType::cubic, sv::Vec<2>(0, 0),
+                                           sv::Vec<2>(g.length, g.height), g.spacing);
   sv::ParticleSet<2> p;
   for (const auto& x : lattice.positions) {
     if (!g.bodies.empty() && sv::inside(g.bodies[0], x)) continue;
@@ -46,8 +45,8 @@ FlowGeometry wedge_geometry(double theta_deg) {
   g.spacing = 0.01;
   g.h0 = 0.012;
   const double t = std::tan(ref::radians(theta_deg));
-  g.bodies = {sv::Body{"ramp", {sv::Vec<2>(3, 2.75 * t), sv::Vec<2>(0.25, 0), sv::Vec<2>(-1, 0)},
-                       false}};
+  g.bodies = {
+      sv::Body{"ramp", {sv::Vec<2>(3, 2.75 * t), sv::Vec<2>(0.25, 0), sv::Vec<2>(-1, 0)}, false}};
   return g;
 }
 
@@ -67,8 +66,8 @@ TEST(WedgeMetrics, RecoverThePaintedObliqueShock) {
     const auto m = wedge_metrics(g, p, p.size());
     const std::string what = "theta " + std::to_string(theta_deg);
     EXPECT_FALSE(m["detached"].get<bool>());
-    EXPECT_TRUE(testing::close_abs(m["beta_deg"].get<double>(), ref::degrees(beta), 0.15,
-                                   what + " beta"));
+    EXPECT_TRUE(
+        testing::close_abs(m["beta_deg"].get<double>(), ref::degrees(beta), 0.15, what + " beta"));
     EXPECT_TRUE(testing::close_abs(m["p2_p1_error"].get<double>(), 0.0, 1e-12, what + " p2/p1"));
     EXPECT_TRUE(
         testing::close_abs(m["rho2_rho1_error"].get<double>(), 0.0, 1e-12, what + " rho2/rho1"));

@@ -4,9 +4,9 @@
 // same request and the same program binary (its size and modification time), so a rebuild of
 // the code never reuses an old result.
 
-#include <shockbench/verification/case_run.hpp>
-
 #include <filesystem>
+
+#include <shockbench/verification/case_run.hpp>
 
 namespace shockbench::verification {
 

@@ -7,8 +7,8 @@
 //
 // To these come the runs the suite's gates need (a gate belongs to a suite when its case is
 // selected and, if variants are named, its variant; the quick suite leaves out gates labelled
-// slow), so that every gate of the suite is judged on runs of the suite. Runs are listed once each, coarse to fine within a
-// case, dimension and variant.
+// slow), so that every gate of the suite is judged on runs of the suite. Runs are listed once each,
+// coarse to fine within a case, dimension and variant.
 
 #include <string>
 #include <vector>
