@@ -109,9 +109,30 @@ std::optional<InvalidParticle> find_invalid_particle(const ParticleSet<Dim>& p, 
   return std::nullopt;
 }
 
+// True if every field of every real particle passes its rule: one branch-free pass per field
+// (the check runs twice a step, so it must cost little next to the kernel sums); only a failure
+// goes on to find_invalid_particle for the particle, field and value. NaN fails every
+// comparison, so `v > 0` rejects it, and `v - v == 0` rejects NaN and infinities.
+template <int Dim>
+bool all_valid(const ParticleSet<Dim>& p, std::size_t n) {
+  bool ok = true;
+  const auto finite = [](double v) { return v - v == 0.0; };
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < Dim; ++k) {
+      ok &= finite(p.x[i][k]) & finite(p.v[i][k]) & finite(p.a[i][k]);
+    }
+    ok &= (p.m[i] > 0.0) & (p.rho[i] > 0.0) & (p.h[i] > 0.0);
+    ok &= (p.u[i] >= 0.0) & (p.p[i] >= 0.0) & (p.cs[i] >= 0.0);
+    ok &= finite(p.u[i]) & finite(p.p[i]) & finite(p.cs[i]) & finite(p.m[i]) & finite(p.rho[i]);
+    ok &= finite(p.h[i]) & finite(p.dudt[i]) & finite(p.omega[i]) & finite(p.alpha[i]);
+  }
+  return ok;
+}
+
 template <int Dim>
 void check_finite_and_positive(const ParticleSet<Dim>& particles, std::size_t n_real,
                                std::int64_t step, double time) {
+  if (all_valid(particles, n_real)) return;
   if (auto bad = find_invalid_particle(particles, n_real, step, time)) {
     throw InvalidParticleError(std::move(*bad));
   }

@@ -1,6 +1,9 @@
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -109,6 +112,58 @@ TEST(Diagnostics, NanCheckCoversVectorsAndPositivityAndIgnoresGhosts) {
   EXPECT_EQ(bad->id, 40);
   EXPECT_EQ(bad->field, "h");
   EXPECT_EQ(bad->problem, "is not positive");
+}
+
+// check_finite_and_positive skips the detailed search when a quick pass over every field finds
+// nothing: that pass must reject every bad value the detailed search names, field by field.
+TEST(Diagnostics, QuickPassRejectsEveryBadValueOfEveryField) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::pair<std::string, std::function<void(ParticleSet<2>&, double)>>> fields = {
+      {"x[1]", [](ParticleSet<2>& p, double v) { p.x[1][1] = v; }},
+      {"v[0]", [](ParticleSet<2>& p, double v) { p.v[1][0] = v; }},
+      {"a[1]", [](ParticleSet<2>& p, double v) { p.a[1][1] = v; }},
+      {"m", [](ParticleSet<2>& p, double v) { p.m[1] = v; }},
+      {"rho", [](ParticleSet<2>& p, double v) { p.rho[1] = v; }},
+      {"u", [](ParticleSet<2>& p, double v) { p.u[1] = v; }},
+      {"p", [](ParticleSet<2>& p, double v) { p.p[1] = v; }},
+      {"cs", [](ParticleSet<2>& p, double v) { p.cs[1] = v; }},
+      {"h", [](ParticleSet<2>& p, double v) { p.h[1] = v; }},
+      {"dudt", [](ParticleSet<2>& p, double v) { p.dudt[1] = v; }},
+      {"omega", [](ParticleSet<2>& p, double v) { p.omega[1] = v; }},
+      {"alpha", [](ParticleSet<2>& p, double v) { p.alpha[1] = v; }},
+  };
+  for (const auto& [name, set] : fields) {
+    for (double bad : {nan, double(INFINITY), -double(INFINITY)}) {
+      auto p = hand_made();
+      set(p, bad);
+      try {
+        check_finite_and_positive(p, 3, 5, 0.5);
+        ADD_FAILURE() << name << " = " << bad << " passed the check";
+      } catch (const InvalidParticleError& e) {
+        EXPECT_EQ(e.detail().field, name);
+        EXPECT_EQ(e.detail().index, 1u);
+      }
+    }
+  }
+  // Zero or negative where the field must be positive, negative where it must be >= 0.
+  for (const char* name : {"m", "rho", "h"}) {
+    auto p = hand_made();
+    for (const auto& [n, set] : fields) {
+      if (n == name) set(p, 0.0);
+    }
+    EXPECT_THROW(check_finite_and_positive(p, 3, 5, 0.5), InvalidParticleError) << name;
+  }
+  for (const char* name : {"u", "p", "cs"}) {
+    auto p = hand_made();
+    for (const auto& [n, set] : fields) {
+      if (n == name) set(p, -1e-300);
+    }
+    EXPECT_THROW(check_finite_and_positive(p, 3, 5, 0.5), InvalidParticleError) << name;
+    for (const auto& [n, set] : fields) {
+      if (n == name) set(p, 0.0);  // zero is allowed
+    }
+    EXPECT_NO_THROW(check_finite_and_positive(p, 3, 5, 0.5)) << name;
+  }
 }
 
 }  // namespace

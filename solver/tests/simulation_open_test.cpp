@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <shockbench/solver/boundary_spec.hpp>
+#include <shockbench/solver/corner_fix.hpp>
 #include <shockbench/solver/lattice.hpp>
 #include <shockbench/solver/simulation.hpp>
 #include <shockbench/testing/close_to.hpp>
@@ -235,6 +236,46 @@ TEST(SimulationOpen, SupersonicChannelStaysUniformWithConstantCount) {
                                    name + " momentum balance"));
     // The integrators' own energy error (1e-3 in the Sod test of simulation_test).
     EXPECT_TRUE(testing::close_abs(sim.worst_errors().energy, 0.0, 1e-3, name + " energy balance"));
+  }
+}
+
+// The corner switch inside the driver (corner_fix.hpp): off, no particle is touched and nothing
+// is booked; on, with a reference entropy 1.5 times the flow's at a point in the channel, it
+// resets the particles there at every step, changes the energy by far more than the balance's
+// tolerance, and the balance still closes because the driver books that change as boundary work.
+TEST(SimulationOpen, CornerSwitchResetsNearTheCornerAndBooksItsEnergy) {
+  const SimulationOptions options;
+  const InflowState state;
+  for (bool enabled : {false, true}) {
+    Channel c = mach3_channel(options);
+    c.spec.corner_fix.options.enabled = enabled;
+    c.spec.corner_fix.options.mode = CornerFixMode::internal_energy;
+    c.spec.corner_fix.corners = {Vec<2>(0.5, 0.125)};
+    c.spec.corner_fix.reference_entropy = 1.5 * entropy_function(state.p, state.rho, 1.4);
+    Simulation<2> sim(std::move(c.particles), c.spec, standard_scheme(), options);
+    std::size_t resets = 0, steps = 0, steps_without = 0;
+    sim.run_until(0.05, [&](const StepReport& r) {
+      resets += r.corner_resets;
+      ++steps;
+      steps_without += r.corner_resets == 0;
+    });
+    const double e0 = sim.initial_totals().total();
+    std::printf("corner fix %s: %zu resets in %zu steps, booked energy %.3g of E0, balance %.3g\n",
+                enabled ? "on" : "off", resets, steps, sim.corner_fix_energy() / e0,
+                sim.worst_errors().energy);
+    if (!enabled) {
+      EXPECT_EQ(resets, 0u);
+      EXPECT_EQ(sim.corner_fix_energy(), 0.0);
+    } else {
+      EXPECT_GT(resets, steps);  // several particles lie within 1.5 h of the point at any time
+      EXPECT_EQ(steps_without, 0u);
+      // Worth checking: the booked change (measured 4.0e-3 of E0) is 10x and more the balance's
+      // tolerance below, so an unbooked fix would fail it.
+      EXPECT_GT(std::abs(sim.corner_fix_energy()) / e0, 1e-3);
+    }
+    // Measured 1.1e-5 (off) and 6.9e-6 (on): the integrator's own error over 20 steps.
+    EXPECT_TRUE(testing::close_abs(sim.worst_errors().energy, 0.0, 1e-4, "energy balance"));
+    EXPECT_TRUE(testing::close_abs(sim.worst_errors().mass, 0.0, 1e-13, "mass balance"));
   }
 }
 

@@ -171,13 +171,17 @@ void force_gather(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourList
       double* const vss = buffer.field(F::visc_scale);
       double* const ps = buffer.field(F::p);
       double* const us = buffer.field(F::u);
+      // Branch-free compaction: every candidate is written at slot n and n advances only for
+      // an interacting one. About a third of the listed candidates (the skin, the max(h_a, h_b)
+      // rule) fail the test in no predictable order; a branch on it mispredicted so often that
+      // this copy loop cost more than the SIMD sum below.
       std::size_t n = 0;
       for (std::uint32_t j : neighbours) {
         const ForceSource<Dim>& b = src[j];
         const Vec<Dim> x_ab = separation(a.x, b.x);
         const double r2 = x_ab.squaredNorm();
         const double h_max = std::max(a.side.h, b.side.h);
-        if (!(r2 < support2 * h_max * h_max) || r2 == 0.0) continue;
+        const bool interacts = (r2 < support2 * h_max * h_max) & (r2 != 0.0);
         for (int k = 0; k < Dim; ++k) dx[k][n] = x_ab[k];
         r2s[n] = r2;
         vxs[n] = (a.v - b.v).dot(x_ab);
@@ -193,7 +197,7 @@ void force_gather(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourList
           ps[n] = b.side.p;
           us[n] = b.side.u;
         }
-        ++n;
+        n += interacts ? 1 : 0;
       }
       const PairSide sa = a.side;
       double a0 = 0.0, a1 = 0.0, a2 = 0.0, du_dt = 0.0, v_max = sa.c;
