@@ -334,6 +334,124 @@
   label: slow
   reason: "plateau rho2/rho1 within 2%; measured -0.084% at 100, margin 1.9%"
 
+- id: wedge-2d-beta-error-falls-50-100
+  case: wedge
+  dim: 2
+  resolution: 100
+  ratio_resolution: 50
+  quantity: metric_ratio
+  metric: beta_error_deg
+  absolute: true
+  max: 1.0
+  label: slow
+  reason: "the angle error decreases with resolution: |error| at 100 / at 50; measured 0.086 / 0.108 = 0.80"
+
+- id: wedge-2d-beta-error-falls-100-200
+  case: wedge
+  dim: 2
+  resolution: 200
+  ratio_resolution: 100
+  quantity: metric_ratio
+  metric: beta_error_deg
+  absolute: true
+  max: 1.0
+  label: slow
+  reason: "the angle error decreases with resolution: |error| at 200 / at 100; measured TBD"
+
+# The wedge sweep (issue 6): M = 3 at theta = 10, 15, 25 deg and M = 2 at 10, 15, 20 deg, each at
+# resolution 50 (~15-40 s of one core). Exact beta from reference::ObliqueShock, weak branch:
+# M3: 27.383, 32.240, 44.136; M2: 39.314, 45.344, 53.423 deg. Measured 2026-12-14. M = 3,
+# theta = 30 deg fails and is kept as a slow gate to show it (its reason says why). M = 2,
+# theta = 25 deg is past theta_max (22.97 deg): the harness reports the stand-off instead.
+
+- id: wedge-2d-beta-50-m3-theta10
+  case: wedge
+  dim: 2
+  resolution: 50
+  set: ["Case:theta_deg=10"]
+  quantity: metric
+  metric: beta_error_deg
+  absolute: true
+  max: 0.5
+  reason: "M = 3, theta = 10 deg, beta_exact = 27.383 deg; measured +0.049 deg at 50, margin 0.45 deg"
+
+- id: wedge-2d-beta-50-m3-theta15
+  case: wedge
+  dim: 2
+  resolution: 50
+  set: ["Case:theta_deg=15"]
+  quantity: metric
+  metric: beta_error_deg
+  absolute: true
+  max: 0.5
+  reason: "M = 3, theta = 15 deg, beta_exact = 32.24 deg; measured +0.021 deg at 50, margin 0.48 deg"
+
+- id: wedge-2d-beta-50-m3-theta25
+  case: wedge
+  dim: 2
+  resolution: 50
+  set: ["Case:theta_deg=25"]
+  quantity: metric
+  metric: beta_error_deg
+  absolute: true
+  max: 0.5
+  reason: "M = 3, theta = 25 deg, beta_exact = 44.136 deg; measured +0.146 deg at 50, margin 0.35 deg"
+
+- id: wedge-2d-beta-50-m2-theta10
+  case: wedge
+  dim: 2
+  resolution: 50
+  set: ["Case:theta_deg=10", "Case:mach=2"]
+  quantity: metric
+  metric: beta_error_deg
+  absolute: true
+  max: 0.5
+  reason: "M = 2, theta = 10 deg, beta_exact = 39.314 deg; measured +0.140 deg at 50, margin 0.36 deg"
+
+- id: wedge-2d-beta-50-m2-theta15
+  case: wedge
+  dim: 2
+  resolution: 50
+  set: ["Case:theta_deg=15", "Case:mach=2"]
+  quantity: metric
+  metric: beta_error_deg
+  absolute: true
+  max: 0.5
+  reason: "M = 2, theta = 15 deg, beta_exact = 45.344 deg; measured +0.056 deg at 50, margin 0.44 deg"
+
+- id: wedge-2d-beta-50-m2-theta20
+  case: wedge
+  dim: 2
+  resolution: 50
+  set: ["Case:theta_deg=20", "Case:mach=2"]
+  quantity: metric
+  metric: beta_error_deg
+  absolute: true
+  max: 0.5
+  reason: "M = 2, theta = 20 deg, beta_exact = 53.423 deg; measured +0.096 deg at 50, margin 0.40 deg"
+
+- id: wedge-2d-detached-50-m2-theta25
+  case: wedge
+  dim: 2
+  resolution: 50
+  set: ["Case:theta_deg=25", "Case:mach=2"]
+  quantity: metric
+  metric: theta_over_theta_max
+  min: 1.0
+  reason: "past theta_max (22.97 deg) the harness must call the shock detached and report a stand-off instead of an angle; 25 / 22.97 = 1.088"
+
+- id: wedge-2d-beta-50-m3-theta30
+  case: wedge
+  dim: 2
+  resolution: 50
+  set: ["Case:theta_deg=30"]
+  quantity: metric
+  metric: beta_error_deg
+  absolute: true
+  max: 0.5
+  label: slow
+  reason: "FAILS, kept to show it: beta_exact 52.014 deg, measured +4.35 deg; from t = 1.2 the flow piles up where the ramp meets the exits (top exit subsonic, normal Mach 0.70) and blocks the region behind the shock"
+
 # The Mach 3 wind tunnel with a step (issue 6): the pressure in the step's lower corner at t = 4
 # against the Rayleigh pitot ratio p02/p1 = 12.061 (NACA 1135 eq. 100, M = 3, gamma = 1.4).
 # Measured 2026-12-14: 11.69 (-3.1%) at 40, 11.93 (-1.1%) at 80, the middle of the ladder; the

@@ -192,7 +192,7 @@ def missing_fits(existing, runs, expected):
     have = {f.key() for f in existing}
     groups = {}
     for r in runs:
-        if not r.ok:
+        if not r.ok or getattr(r, "overrides", None):  # a run with --set is no rung of a ladder
             continue
         for row in r.errors:
             h, e = _num(row.get("h_mean")), _num(row.get("L1"))

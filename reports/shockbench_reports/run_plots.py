@@ -27,6 +27,8 @@ def norm_text(row, norm="L1"):
 
 def run_title(run, snapshot=None):
     parts = [style.case_title(run.case, run.dim), f"variant {run.variant}", f"n = {run.n_label}"]
+    if getattr(run, "overrides", None):
+        parts.append("set " + ", ".join(run.overrides))
     if snapshot is not None:
         parts += [f"N = {snapshot.n:,} particles", f"t = {snapshot.time:.4g}"]
     return " · ".join(parts)

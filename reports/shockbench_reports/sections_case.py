@@ -3,7 +3,7 @@ profiles, density map, conservation, error norms and scheme parameters."""
 
 import os
 
-from . import page, run_plots, style
+from . import flow_ladder, oblique_sweep, page, run_plots, style
 from .convergence_plot import plot_convergence
 from .sections_summary import case_anchor
 from .suite import PROFILE_ORDER, WEIGHTING_ORDER, _rank
@@ -281,8 +281,13 @@ def case_section(suite, case, dim, colours, images):
         convergence_block(suite, case, dim, colours, images, kind),
         metrics_block(runs),
     ]
-    for v in dict.fromkeys(r.variant for r in runs):
-        ladder = sorted([r for r in runs if r.variant == v], key=_res)
+    if case == "wedge":
+        out.append(sweep_block(runs, images))
+    ladders = [r for r in runs if not r.overrides]
+    if case in flow_ladder.FEATURES:
+        out.append(self_convergence_block(ladders, case))
+    for v in dict.fromkeys(r.variant for r in ladders):
+        ladder = sorted([r for r in ladders if r.variant == v], key=_res)
         finest = ladder[-1]
         out.append(run_card(finest, colours, images, suite.dir))
         kept = [r for r in ladder if r.ok and r.conservation_path]
@@ -303,5 +308,80 @@ def case_section(suite, case, dim, colours, images):
             coarse = "".join(run_card(r, colours, images, suite.dir) for r in ladder[:-1])
             label = f"Coarser runs of {v} (n = {', '.join(r.n_label for r in ladder[:-1])})"
             out.append(page.details(esc(label), coarse, cls="group"))
+    extra = [r for r in runs if r.overrides]
+    if extra:
+        cards = "".join(run_card(r, colours, images, suite.dir) for r in extra)
+        out.append(page.details(esc(f"Runs with --set overrides ({len(extra)}), the gates' own"), cards, cls="group"))
     out.append("</section>")
     return "".join(out)
+
+
+def sweep_block(runs, images):
+    """The wedge's theta-beta-M table and figure over every wedge run (the sweep's runs carry
+    their Mach number and ramp angle as --set overrides)."""
+    points = oblique_sweep.sweep_points(runs)
+    if not points:
+        return ""
+    gamma = next((r.info.get("scheme", {}).get("gamma") for r in runs if isinstance(r.info.get("scheme"), dict)), None)
+    gamma = float(gamma) if isinstance(gamma, (int, float)) else 1.4
+    rows = []
+    for p in points:
+        link = f'<a href="#{esc(p["anchor"])}">{esc(p["variant"])} · n = {esc(p["n"])}</a>'
+        if p["detached"]:
+            so = p["standoff"]
+            measured = "detached: stand-off " + (style.fmt(so, 4) if isinstance(so, (int, float)) and so >= 0 else "n/a (reached the inflow)")
+            rows.append([link, esc(f"{p['mach']:g}"), esc(f"{p['theta']:g}"), esc(f"exact: detached (θ_max {style.fmt(p['theta_max'], 4)}°)"), esc(measured), "–"])
+        else:
+            rows.append([link, esc(f"{p['mach']:g}"), esc(f"{p['theta']:g}"), esc(style.fmt(p["beta_exact"], 5)), esc(style.fmt(p["beta"], 5)), esc(style.fmt(p["error"], 3))])
+    table = page.table(["Run", "M", "θ (deg)", "β exact (deg)", "β measured (deg)", "error (deg)"], rows, numeric=(1, 2, 3, 4, 5))
+    figure = images.request(
+        "wedge-theta-beta-mach.png",
+        oblique_sweep.plot_sweep,
+        (points, gamma, "Oblique wedge: measured shock angles on the θ-β-M relation"),
+        "Theta-beta-Mach curves with the measured shock angles",
+        "Curves: the θ-β-M relation (NACA 1135 eq. 138), weak branch solid, strong dashed, θ_max marked; circles: "
+        "the fitted shock angle of each run; crosses: runs past θ_max, whose shock is detached.",
+        cost=2,
+    )
+    return "<h3>Shock angle against the θ-β-M relation</h3>" + figure + table
+
+
+def self_convergence_block(ladders, case):
+    """Per variant with >= 2 rungs: the features at each rung, their successive differences, and
+    the L1 difference of the density grids between successive rungs."""
+    out = []
+    for v in dict.fromkeys(r.variant for r in ladders):
+        ladder = sorted([r for r in ladders if r.variant == v and r.ok], key=_res)
+        if len(ladder) < 2:
+            continue
+        try:
+            features, grid, grid_order = flow_ladder.ladder_rows(ladder, case)
+        except (OSError, ValueError) as e:
+            out.append(f'<p class="plot-problem">self-convergence of {esc(v)}: {esc(e)}</p>')
+            continue
+        ns = [r.n_label for r in ladder]
+        head = ["Feature"] + [f"n = {n}" for n in ns] + [f"|Δ| {a}→{b}" for a, b in zip(ns, ns[1:])] + ["order"]
+        rows = []
+        for label, values, diffs, order in features:
+            rows.append(
+                [esc(label)]
+                + [esc(style.fmt(x, 4)) for x in values]
+                + [esc(style.fmt(d, 3)) for d in diffs]
+                + [esc("–" if order is None else f"{order:.2f}")]
+            )
+        if grid:
+            cells = {a: (style.fmt(l1, 3), c) for a, _, l1, c in grid}
+            row = ["density grid, L1 of ρ between rungs"] + ["" for _ in ns]
+            row += [esc(cells[a][0]) if a in cells else "–" for a in ns[:-1]]
+            row += [esc("–" if grid_order is None else f"{grid_order:.2f}")]
+            rows.append(row)
+        out.append(f"<h4>Self-convergence of {esc(v)}</h4>")
+        out.append(page.table(head, rows, numeric=tuple(range(1, len(head)))))
+    if not out:
+        return ""
+    return (
+        "<h3>Self-convergence across the ladder</h3>"
+        '<p class="note">No exact solution for the whole flow: the features at each resolution, their changes '
+        "between successive resolutions (order: log of the ratio of successive changes over log of the refinement "
+        "ratio), and the mean |Δρ| between successive runs on the common 100-per-unit grid.</p>" + "".join(out)
+    )

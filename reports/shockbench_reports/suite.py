@@ -65,6 +65,7 @@ class Run:
         self.dim = int(self.info["dim"]) if _number(self.info.get("dim")) is not None else None
         self.variant = self.info.get("variant", "?")
         self.resolution = self.info.get("resolution")
+        self.overrides = []  # the --set overrides of a gate's run (results.json); [] on a ladder
         self.errors = []
         self.metrics = {}
         self.snapshot_path = self.exact_path = self.conservation_path = None
@@ -253,6 +254,8 @@ def load_suite(directory):
             if not isinstance(e, dict):
                 continue
             run = load_run(_resolve_folder(directory, e), e.get("run"))
+            if isinstance(e.get("overrides"), list):
+                run.overrides = [str(o) for o in e["overrides"]]
             if str(e.get("status", "")).lower() == "failed" and run.status != "failed":
                 run.status, run.error = (
                     "failed",

@@ -18,6 +18,10 @@ OutflowBoundary<Dim>::OutflowBoundary(const OutflowSpec<Dim>& spec) : spec_(spec
                     "finite and >= 0", spec_.margin);
   require_parameter(spec_.row_spacing >= 0.0 && std::isfinite(spec_.row_spacing),
                     "OutflowSpec.row_spacing", "finite and >= 0", spec_.row_spacing);
+  for (int k = 0; k < Dim; ++k) {
+    require_parameter(std::isfinite(spec_.slope[k]), "OutflowSpec.slope", "finite",
+                      spec_.slope[k]);
+  }
   sign_ = spec_.side == 1 ? 1.0 : -1.0;
   exit_ = spec_.face + sign_ * spec_.margin;
 }
@@ -30,6 +34,18 @@ double OutflowBoundary<Dim>::layer(double reach) const {
   // Round-off in reach / row_spacing must not add a whole row: 1e-9 of a row is "exact".
   const double rows = std::ceil(reach / spec_.row_spacing - 1e-9);
   return std::max(rows, 1.0) * spec_.row_spacing;
+}
+
+template <int Dim>
+Vec<Dim> OutflowBoundary<Dim>::shift_of(double L) const {
+  Vec<Dim> s = Vec<Dim>::Zero();
+  for (int k = 0; k < Dim; ++k) {
+    if (k == spec_.axis) continue;
+    const double t = L * spec_.slope[k];
+    s[k] = spec_.row_spacing > 0.0 ? spec_.row_spacing * std::round(t / spec_.row_spacing) : t;
+  }
+  s[spec_.axis] = sign_ * L;
+  return s;
 }
 
 template <int Dim>
@@ -66,6 +82,8 @@ std::size_t OutflowBoundary<Dim>::make_ghosts(ParticleSet<Dim>& particles, std::
   }
   const double L = layer(reach);
   shift_ = sign_ * L;
+  tangential_ = shift_of(L);
+  tangential_[spec_.axis] = 0.0;
   parent_.clear();
   const int axis = spec_.axis;
   for (std::size_t i = 0; i < n_real; ++i) {
@@ -75,7 +93,7 @@ std::size_t OutflowBoundary<Dim>::make_ghosts(ParticleSet<Dim>& particles, std::
     const double distance = sign_ * (exit_ - particles.x[i][axis]);
     if (!(distance >= 0.0 && distance < L)) continue;
     if (accept) {
-      Vec<Dim> x = particles.x[i];
+      Vec<Dim> x = particles.x[i] + tangential_;
       x[axis] += shift_;
       if (!accept(x)) continue;
     }
@@ -98,6 +116,7 @@ void OutflowBoundary<Dim>::update(ParticleSet<Dim>& particles) const {
   });
   for (std::size_t g = 0; g < n; ++g) {
     const std::size_t i = offset_ + g;
+    particles.x[i] += tangential_;
     particles.x[i][spec_.axis] += shift_;
     particles.id[i] = outflow_ghost_id(particles.id[parent_[g]]);
   }

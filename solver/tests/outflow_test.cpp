@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <numbers>
 #include <set>
 #include <stdexcept>
 #include <vector>
@@ -260,6 +262,71 @@ TEST(OutflowBoundary, GhostsCopyTheLastLayerAndFollowTheirParents) {
     }
   }
   EXPECT_EQ(ids.size(), 50u * 7u);
+}
+
+// A wall crossing the exit at an angle, as the wedge's ramp crosses the top exit when it is steep:
+// the fluid is a lattice above and left of the line through (0.25, 0) at 30 deg, the exit the
+// top face y = 1. With the copies shifted normal to the face (up by L) the fluid along the wall
+// beyond the exit is left empty, a strip L high: its points lie farther than a spacing from
+// any particle. With the shift sloped like the wall (L / tan 30 along x, rounded to whole rows)
+// every point of that strip has a particle within a spacing, and the tangential shift is a
+// whole number of rows, so the lattice away from the wall still continues.
+TEST(OutflowBoundary, SlopedShiftContinuesTheFluidAlongAnInclinedWall) {
+  const double d = 0.02, theta = std::numbers::pi / 6, exit = 1.0, reach = 0.1;
+  const double t = std::tan(theta);
+  const auto lattice = make_lattice<2>(LatticeType::cubic, Vec<2>(0, 0), Vec<2>(2.5, exit), d);
+  auto fluid_side = [&](const Vec<2>& x) { return x[1] > t * (x[0] - 0.25); };
+  ParticleSet<2> fluid;
+  for (const auto& x : lattice.positions) {
+    if (!fluid_side(x)) continue;
+    const std::size_t i = fluid.size();
+    fluid.resize(i + 1);
+    fluid.x[i] = x;
+    fluid.id[i] = static_cast<std::int64_t>(i);
+  }
+  const std::size_t n = fluid.size();
+  // Largest distance from a point of the fluid beyond the exit, within 2 d of the wall, to the
+  // nearest particle or copy.
+  const Vec<2> along(std::cos(theta), std::sin(theta)), normal(-std::sin(theta), std::cos(theta));
+  auto largest_gap = [&](const ParticleSet<2>& p) {
+    double worst = 0.0;
+    for (double s = 0.0; s < 3.0; s += 0.25 * d) {
+      for (double a = 0.5 * d; a < 2 * d; a += 0.25 * d) {
+        const Vec<2> q = Vec<2>(0.25, 0.0) + s * along + a * normal;
+        if (q[1] < exit + 0.25 * d || q[1] > exit + reach - 0.25 * d) continue;
+        double nearest = INFINITY;
+        for (std::size_t i = 0; i < p.size(); ++i) nearest = std::min(nearest, (p.x[i] - q).norm());
+        worst = std::max(worst, nearest);
+      }
+    }
+    return worst;
+  };
+  for (bool sloped : {false, true}) {
+    OutflowSpec<2> spec{1, 1, exit, 0.0, d};
+    if (sloped) spec.slope[0] = 1.0 / t;
+    OutflowBoundary<2> outflow(spec);
+    ParticleSet<2> p = fluid;
+    outflow.make_ghosts(p, n, reach, fluid_side);
+    const double gap = largest_gap(p);
+    std::printf("%s shift: %zu copies, largest gap along the wall %.3g d\n",
+                sloped ? "sloped" : "normal", outflow.size(), gap / d);
+    if (!sloped) {
+      EXPECT_GT(gap, 1.5 * d);  // the strip L = 0.1 high along the wall has no particle
+    } else {
+      EXPECT_LT(gap, 1.0 * d);
+      const double L = outflow.layer(reach);
+      const double tangential = d * std::round(L / t / d);  // 0.173 -> 9 rows
+      for (std::size_t g = 0; g < outflow.size(); ++g) {
+        const Vec<2>& x = p.x[outflow.offset() + g];
+        const Vec<2>& parent = p.x[outflow.parents()[g]];
+        ASSERT_TRUE(close_abs(x[1] - parent[1], L, 1e-12, "normal shift"));
+        ASSERT_TRUE(close_abs(x[0] - parent[0], tangential, 1e-12, "tangential shift"));
+      }
+    }
+  }
+  OutflowSpec<2> bad{0, 1, exit, 0.0, d};
+  bad.slope[1] = NAN;
+  EXPECT_THROW(OutflowBoundary<2>{bad}, std::invalid_argument);
 }
 
 TEST(OutflowBoundary, LayerIsAWholeNumberOfRowsAndBadSpecsThrow) {

@@ -114,7 +114,16 @@ FlowSetup flow_setup(ParameterSet& p, const sv::Scheme& scheme,
   in.first_id = static_cast<std::int64_t>(particles.size());
   b.inflow = in;
   b.outflows.push_back(sv::OutflowSpec<2>{0, 1, g.length, g.margin, g.spacing});
-  if (wedge) b.outflows.push_back(sv::OutflowSpec<2>{1, 1, g.height, g.margin, g.spacing});
+  if (wedge) {
+    b.outflows.push_back(sv::OutflowSpec<2>{1, 1, g.height, g.margin, g.spacing});
+    // Where the ramp crosses the top exit inside the domain (theta > 30.7 deg for the defaults)
+    // the top layer's copies move along the ramp, so that the fluid along it continues beyond
+    // the exit plane (outflow.hpp, slope). Where it crosses the right exit no slope is needed:
+    // copies shifted along +x only overlap the ramp there, and accept() drops those.
+    const double t = std::tan(g.theta_deg * std::numbers::pi / 180.0);
+    const double x_top = g.x_ramp + (g.height + g.margin) / t;  // the ramp at the top plane
+    if (x_top < g.length + g.margin) b.outflows[1].slope[0] = 1.0 / t;
+  }
   b.bodies = g.bodies;
   if (!wedge) {
     g.corner_fix = p.flag("Case", "corner_fix", false);

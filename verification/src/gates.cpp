@@ -11,15 +11,16 @@
 namespace shockbench::verification {
 namespace {
 
-const std::vector<std::string> kQuantities = {"norm", "order", "metric", "conservation",
-                                              "norm_ratio"};
+const std::vector<std::string> kQuantities = {"norm",         "order",     "metric",
+                                              "conservation", "norm_ratio", "metric_ratio"};
 
 std::string describe_resolutions(const std::vector<double>& rs) {
   std::string out;
   for (double r : rs) {
     char b[32];
     std::snprintf(b, sizeof b, "%g", r);
-    out += (out.empty() ? "" : ",") + std::string(b);
+    if (!out.empty()) out += ',';
+    out += b;
   }
   return out;
 }
@@ -95,10 +96,16 @@ std::vector<Gate> parse_gates(const std::string& text, const std::string& source
     if (std::find(kQuantities.begin(), kQuantities.end(), g.quantity) == kQuantities.end()) {
       throw ParameterError(
           where + ": quantity '" + g.quantity
-          + "' is unknown (allowed: norm, order, metric, conservation, norm_ratio)");
+          + "' is unknown (allowed: norm, order, metric, conservation, norm_ratio, metric_ratio)");
     }
     if (g.bound.empty()) throw ParameterError(where + ": needs a bound, 'max' or 'min'");
     if (g.resolutions.empty()) throw ParameterError(where + ": needs 'resolution' or 'ladder'");
+    if (g.quantity == "metric_ratio") {
+      if (g.ratio_dim == 0) g.ratio_dim = g.dim;
+      if (g.metric.empty() || !(g.ratio_resolution > 0)) {
+        throw ParameterError(where + ": a metric_ratio gate needs 'metric' and 'ratio_resolution'");
+      }
+    }
     if (g.quantity == "order" && g.resolutions.size() < 2) {
       throw ParameterError(where + ": an order gate needs a ladder of >= 2 resolutions");
     }
@@ -148,18 +155,30 @@ GateResult evaluate_gate(const Gate& g, const RunProvider& run) {
         result.value /= norm_of(find_row(other, og), g.norm);
         what += " / the same norm of the " + std::to_string(g.ratio_dim) + "D run";
       }
-    } else if (g.quantity == "metric") {
-      if (!o.metrics.contains(g.metric)) {
-        throw ParameterError("gate " + g.id + ": metrics.json has no '" + g.metric + "'");
-      }
-      result.value = o.metrics[g.metric].get<double>();
+    } else if (g.quantity == "metric" || g.quantity == "metric_ratio") {
+      auto metric_of = [&](const RunOutcome& run_outcome) {
+        if (!run_outcome.metrics.contains(g.metric)) {
+          throw ParameterError("gate " + g.id + ": metrics.json has no '" + g.metric + "'");
+        }
+        const double v = run_outcome.metrics[g.metric].get<double>();
+        return g.absolute ? std::abs(v) : v;
+      };
+      result.value = metric_of(o);
       what = g.metric;
+      if (g.quantity == "metric_ratio") {
+        const RunOutcome other = run(request(g.ratio_resolution, g.ratio_dim));
+        if (!other.ok) throw std::runtime_error("gate " + g.id + ": run failed: " + other.error);
+        const double below = metric_of(other);
+        result.value = below != 0.0 ? result.value / below : INFINITY;
+        what = (g.absolute ? "|" + g.metric + "|" : g.metric) + " / the same at resolution "
+               + describe_resolutions({g.ratio_resolution});
+      }
     } else {
       result.value = o.run["conservation"]["worst_relative_error"][g.metric].get<double>();
       what = "worst relative " + g.metric + " error";
     }
   }
-  if (g.absolute) {
+  if (g.absolute && g.quantity != "metric_ratio") {  // a ratio's terms are |.| already
     result.value = std::abs(result.value);
     what = "|" + what + "|";
   }

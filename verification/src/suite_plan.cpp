@@ -136,7 +136,7 @@ SuitePlan plan_suite(const CaseLibrary& library, const SuiteSelection& selection
     if (!selected(g.case_name, g.dim, g.variant)) continue;
     plan.gates.push_back(g);
     for (double r : g.resolutions) add({g.case_name, g.dim, r, g.variant, g.overrides}, false);
-    if (g.quantity == "norm_ratio") {
+    if (g.quantity == "norm_ratio" || g.quantity == "metric_ratio") {
       add({g.case_name, g.ratio_dim, g.ratio_resolution, g.variant, g.overrides}, false);
     }
   }

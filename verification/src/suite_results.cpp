@@ -36,7 +36,7 @@ const RunOutcome* find_outcome(const SuitePlan& plan, const std::vector<RunOutco
 }
 
 std::string quantity_field(const Gate& g) {
-  if (g.quantity == "metric") return g.metric;
+  if (g.quantity == "metric" || g.quantity == "metric_ratio") return g.metric;
   if (g.quantity == "conservation") return g.metric;
   return g.field;
 }
@@ -45,6 +45,11 @@ std::string quantity_norm(const Gate& g) {
   if (g.quantity == "order") return "order(" + g.norm + ")";
   if (g.quantity == "norm_ratio") return g.norm + "/" + std::to_string(g.ratio_dim) + "D";
   if (g.quantity == "metric") return g.absolute ? "|metric|" : "metric";
+  if (g.quantity == "metric_ratio") {
+    char text[64];
+    std::snprintf(text, sizeof text, "|metric| / n=%g", g.ratio_resolution);
+    return text;
+  }
   if (g.quantity == "conservation") return "rel.err";
   return g.norm;
 }

@@ -22,6 +22,7 @@ nlohmann::json wedge_metrics(const FlowGeometry& g, const solver::ParticleSet<2>
   m["mach"] = g.mach;
   m["theta_deg"] = g.theta_deg;
   m["theta_max_deg"] = ref::degrees(os.theta_max());
+  m["theta_over_theta_max"] = theta / os.theta_max();  // > 1: no attached oblique shock
   m["mean_h"] = h;
   m["x_ramp"] = g.x_ramp;  // the tip, where the exact shock starts (drawn on the report's map)
   if (theta > os.theta_max()) {

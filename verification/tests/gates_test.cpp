@@ -1,4 +1,6 @@
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -67,6 +69,53 @@ TEST(Gates, ParseAndJudgeOrderNormAndMetricGates) {
   const auto metric = evaluate_gate(gates[2], fake);
   EXPECT_NEAR(metric.value, 0.03, 1e-15);  // absolute value taken
   EXPECT_FALSE(metric.pass);
+}
+
+// "The angle error decreases with resolution": |metric| at one resolution over |metric| at
+// another, with an error that falls as 1/resolution in a fake run (signs alternating, so only
+// the absolute values give the ratio 0.5).
+TEST(Gates, MetricRatioComparesTwoResolutionsOfTheSameCase) {
+  const std::string text = R"(
+- id: beta-error-falls
+  case: wedge
+  dim: 2
+  resolution: 200
+  ratio_resolution: 100
+  quantity: metric_ratio
+  metric: beta_error_deg
+  absolute: true
+  max: 1.0
+  reason: "test"
+)";
+  const auto gates = parse_gates(text, "test.yaml");
+  ASSERT_EQ(gates.size(), 1u);
+  EXPECT_EQ(gates[0].ratio_dim, 2);  // defaults to the gate's dim
+  std::vector<CaseRequest> asked;
+  auto provider = [&](const CaseRequest& r) {
+    asked.push_back(r);
+    RunOutcome o;
+    o.ok = true;
+    o.metrics = {{"beta_error_deg", (r.resolution == 200 ? -1.0 : 1.0) * 10.0 / r.resolution}};
+    return o;
+  };
+  const auto result = evaluate_gate(gates[0], provider);
+  EXPECT_NEAR(result.value, 0.5, 1e-15) << result.message;
+  EXPECT_TRUE(result.pass) << result.message;
+  ASSERT_EQ(asked.size(), 2u);
+  EXPECT_EQ(asked[1].resolution, 100);
+  EXPECT_EQ(asked[1].dim, 2);
+  // Growing error: fails.
+  auto growing = [](const CaseRequest& r) {
+    RunOutcome o;
+    o.ok = true;
+    o.metrics = {{"beta_error_deg", r.resolution / 1000.0}};
+    return o;
+  };
+  EXPECT_FALSE(evaluate_gate(gates[0], growing).pass);
+  // Without ratio_resolution the gate is refused at parse time.
+  const std::string bad = text.substr(0, text.find("  ratio_resolution")) +
+                          text.substr(text.find("  quantity"));
+  EXPECT_THROW(parse_gates(bad, "test.yaml"), ParameterError);
 }
 
 TEST(Gates, MalformedGatesNameTheGateAndTheProblem) {

@@ -10,6 +10,9 @@
 //   metric       a figure of metrics.json (e.g. shock_radius_error), optionally its |value|
 //   conservation the worst relative error of mass, momentum or energy over the run
 //   norm_ratio   a norm divided by the same norm of another run (ratio_dim, ratio_resolution)
+//   metric_ratio a metric divided by the same metric of another run (ratio_resolution; ratio_dim
+//                defaults to dim), both as |value| when `absolute`: e.g. "the angle error at 200
+//                is at most that at 100" (max 1)
 // and a bound, `max` or `min`, with a one-line reason (the value measured when it was set and
 // the margin).
 
@@ -26,7 +29,7 @@ struct Gate {
   std::string case_name, variant = "standard";
   int dim = 1;
   std::vector<double> resolutions;  // one for most quantities, the ladder for `order`
-  std::string quantity;             // norm, order, metric, conservation, norm_ratio
+  std::string quantity;  // norm, order, metric, conservation, norm_ratio, metric_ratio
   std::string field = "rho", norm = "L1", weighting = "particle", profile = "particles";
   std::string metric;  // metric: a metrics.json key; conservation: mass, momentum, energy
   bool absolute = false;
