@@ -21,3 +21,6 @@ set_tests_properties(reports_html_chromium PROPERTIES LABELS slow SKIP_RETURN_CO
 
 add_test(NAME reports_flow_contours COMMAND ${SHOCKBENCH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_flow_contours.py)
 set_tests_properties(reports_flow_contours PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "${SHOCKBENCH_REPORTS_ENV}")
+
+add_test(NAME reports_flow_studies COMMAND ${SHOCKBENCH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_flow_studies.py)
+set_tests_properties(reports_flow_studies PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "${SHOCKBENCH_REPORTS_ENV}")

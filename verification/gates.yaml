@@ -476,3 +476,62 @@
   max: 1.0e-12
   label: slow
   reason: "M - M0 = inflow - outflow to round-off; measured 2.4e-14"
+
+# Regularization interval N_reg (issue 7): rsph on Sod at 400 with N_reg = 1, 2, 5, 10, 20 (the
+# report plots L1 and the contact width against N_reg). Contact width x(10%) - x(90%) of the
+# density jump (contact_width.hpp); the standard variant's at 400 is 0.0451. Measured 2026-12-20.
+
+- id: sod-1d-rsph-contact-width-400-nreg1
+  case: sod
+  dim: 1
+  variant: rsph
+  resolution: 400
+  set: ["Regularization:interval=1"]
+  quantity: metric
+  metric: contact_width
+  max: 0.0225
+  reason: "regularization keeps the contact at most half as wide as standard SPH's 0.0451; measured 0.0148 at N_reg = 1 (rho L1 4.50e-03), margin 0.0077"
+
+- id: sod-1d-rsph-contact-width-400-nreg2
+  case: sod
+  dim: 1
+  variant: rsph
+  resolution: 400
+  set: ["Regularization:interval=2"]
+  quantity: metric
+  metric: contact_width
+  max: 0.0225
+  reason: "regularization keeps the contact at most half as wide as standard SPH's 0.0451; measured 0.0134 at N_reg = 2 (rho L1 4.16e-03), margin 0.0091"
+
+- id: sod-1d-rsph-contact-width-400-nreg5
+  case: sod
+  dim: 1
+  variant: rsph
+  resolution: 400
+  set: ["Regularization:interval=5"]
+  quantity: metric
+  metric: contact_width
+  max: 0.0225
+  reason: "regularization keeps the contact at most half as wide as standard SPH's 0.0451; measured 0.0116 at N_reg = 5 (rho L1 4.06e-03), margin 0.0109"
+
+- id: sod-1d-rsph-contact-width-400-nreg10
+  case: sod
+  dim: 1
+  variant: rsph
+  resolution: 400
+  set: ["Regularization:interval=10"]
+  quantity: metric
+  metric: contact_width
+  max: 0.0225
+  reason: "regularization keeps the contact at most half as wide as standard SPH's 0.0451; measured 0.0071 at N_reg = 10 (rho L1 4.34e-03), margin 0.0154"
+
+- id: sod-1d-rsph-contact-width-400-nreg20
+  case: sod
+  dim: 1
+  variant: rsph
+  resolution: 400
+  set: ["Regularization:interval=20"]
+  quantity: metric
+  metric: contact_width
+  max: 0.0225
+  reason: "regularization keeps the contact at most half as wide as standard SPH's 0.0451; measured 0.0109 at N_reg = 20 (rho L1 5.25e-03), margin 0.0116"

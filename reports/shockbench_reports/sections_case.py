@@ -3,7 +3,7 @@ profiles, density map, conservation, error norms and scheme parameters."""
 
 import os
 
-from . import flow_ladder, oblique_sweep, page, run_plots, style
+from . import flow_ladder, oblique_sweep, override_study, page, run_plots, style
 from .convergence_plot import plot_convergence
 from .sections_summary import case_anchor
 from .suite import PROFILE_ORDER, WEIGHTING_ORDER, _rank
@@ -283,6 +283,7 @@ def case_section(suite, case, dim, colours, images):
     ]
     if case == "wedge":
         out.append(sweep_block(runs, images))
+    out.append(study_block(suite.runs, runs, images))
     ladders = [r for r in runs if not r.overrides]
     if case in flow_ladder.FEATURES:
         out.append(self_convergence_block(ladders, case))
@@ -385,3 +386,38 @@ def self_convergence_block(ladders, case):
         "between successive resolutions (order: log of the ratio of successive changes over log of the refinement "
         "ratio), and the mean |Δρ| between successive runs on the common 100-per-unit grid.</p>" + "".join(out)
     )
+
+
+def study_block(all_runs, runs, images):
+    """A figure and table per parameter study among this case's runs (override_study.py)."""
+    out = []
+    for (case, dim, variant, res, key), points in override_study.studies(runs).items():
+        refs = override_study.references(all_runs, case, dim, variant, res)
+        name = f"study-{case}-{dim}d-{variant}-n{res}-{key}.png"
+        title = f"{style.case_title(case, dim)} · {variant} · n = {style.fmt(float(res))}: against {key}"
+        out.append(f"<h3>{esc(variant)} against {esc(key)}</h3>")
+        out.append(
+            images.request(
+                name,
+                override_study.plot_study,
+                (points, refs, key, title),
+                f"{variant} against {key}",
+                "Solid: the runs with the override; dashed: the same variant without it and the standard variant at "
+                "the same resolution.",
+                cost=2,
+            )
+        )
+        head = [key, "L1 of ρ"] + [label for m, label in override_study.METRICS]
+        rows = []
+        for v, r in points:
+            rows.append(
+                [f'<a href="#{esc(r.anchor)}">{esc(f"{v:g}")}</a>', esc(style.fmt(override_study.l1_rho(r), 4))]
+                + [esc(style.fmt((r.metrics or {}).get(m), 4)) for m, _ in override_study.METRICS]
+            )
+        for label, r in refs:
+            rows.append(
+                [esc(label), esc(style.fmt(override_study.l1_rho(r), 4))]
+                + [esc(style.fmt((r.metrics or {}).get(m), 4)) for m, _ in override_study.METRICS]
+            )
+        out.append(page.table(head, rows, numeric=tuple(range(1, len(head)))))
+    return "".join(out)

@@ -19,8 +19,7 @@ OutflowBoundary<Dim>::OutflowBoundary(const OutflowSpec<Dim>& spec) : spec_(spec
   require_parameter(spec_.row_spacing >= 0.0 && std::isfinite(spec_.row_spacing),
                     "OutflowSpec.row_spacing", "finite and >= 0", spec_.row_spacing);
   for (int k = 0; k < Dim; ++k) {
-    require_parameter(std::isfinite(spec_.slope[k]), "OutflowSpec.slope", "finite",
-                      spec_.slope[k]);
+    require_parameter(std::isfinite(spec_.slope[k]), "OutflowSpec.slope", "finite", spec_.slope[k]);
   }
   sign_ = spec_.side == 1 ? 1.0 : -1.0;
   exit_ = spec_.face + sign_ * spec_.margin;

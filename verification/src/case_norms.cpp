@@ -3,6 +3,7 @@
 #include <numeric>
 
 #include <shockbench/verification/case_norms.hpp>
+#include <shockbench/verification/contact_width.hpp>
 
 namespace shockbench::verification {
 
@@ -192,8 +193,13 @@ nlohmann::json case_metrics(const std::string& problem, const SampledExact& s,
     m["post_shock_particles"] = count;
     m["shock_radius_exact"] = r_shock;
   } else if (problem == "sod") {
-    const auto jumps = exact.jump_positions(t);
-    m["jump_positions_exact"] = jumps;
+    m["jump_positions_exact"] = exact.jump_positions(t);
+    if (metrics.profile == ProfileCoordinate::x) {
+      const ContactWidth c = contact_width(s.coordinate, s.sph_rho, s.h, exact.jumps(t));
+      m["contact_width"] = c.width;  // x(10%) - x(90%) of the density jump
+      m["contact_width_h"] = c.mean_h > 0 ? c.width / c.mean_h : 0.0;  // in smoothing lengths
+      m["contact_centre_offset"] = c.centre - c.x_exact;
+    }
   }
   return m;
 }

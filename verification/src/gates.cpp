@@ -11,7 +11,7 @@
 namespace shockbench::verification {
 namespace {
 
-const std::vector<std::string> kQuantities = {"norm",         "order",     "metric",
+const std::vector<std::string> kQuantities = {"norm",         "order",      "metric",
                                               "conservation", "norm_ratio", "metric_ratio"};
 
 std::string describe_resolutions(const std::vector<double>& rs) {

@@ -113,8 +113,8 @@ TEST(Gates, MetricRatioComparesTwoResolutionsOfTheSameCase) {
   };
   EXPECT_FALSE(evaluate_gate(gates[0], growing).pass);
   // Without ratio_resolution the gate is refused at parse time.
-  const std::string bad = text.substr(0, text.find("  ratio_resolution")) +
-                          text.substr(text.find("  quantity"));
+  const std::string bad =
+      text.substr(0, text.find("  ratio_resolution")) + text.substr(text.find("  quantity"));
   EXPECT_THROW(parse_gates(bad, "test.yaml"), ParameterError);
 }
 

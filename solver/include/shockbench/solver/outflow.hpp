@@ -118,7 +118,7 @@ class OutflowBoundary {
   OutflowSpec<Dim> spec_;
   double sign_ = 1.0;  // +1: flow leaves along +axis
   double exit_ = 0.0;
-  double shift_ = 0.0;  // signed L of the last make_ghosts
+  double shift_ = 0.0;                      // signed L of the last make_ghosts
   Vec<Dim> tangential_ = Vec<Dim>::Zero();  // its tangential part (slope, rounded)
   std::size_t offset_ = 0;
   std::vector<std::size_t> parent_;

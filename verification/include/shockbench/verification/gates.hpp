@@ -29,7 +29,7 @@ struct Gate {
   std::string case_name, variant = "standard";
   int dim = 1;
   std::vector<double> resolutions;  // one for most quantities, the ladder for `order`
-  std::string quantity;  // norm, order, metric, conservation, norm_ratio, metric_ratio
+  std::string quantity;             // norm, order, metric, conservation, norm_ratio, metric_ratio
   std::string field = "rho", norm = "L1", weighting = "particle", profile = "particles";
   std::string metric;  // metric: a metrics.json key; conservation: mass, momentum, energy
   bool absolute = false;
