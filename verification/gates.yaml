@@ -358,6 +358,41 @@
   label: slow
   reason: "the angle error decreases with resolution: |error| at 200 / at 100; measured TBD"
 
+# Regularized SPH on the wedge (issue 7): rsph at 50, its lattice reaching 3 coarse spacings past
+# the right exit (case_run.cpp). Measured 2026-12-20: beta -0.129 deg, p2/p1 +0.30%, rho2/rho1
+# +0.24% (standard: +0.108 deg, -0.27%, -0.16%).
+- id: wedge-2d-rsph-beta-50
+  case: wedge
+  dim: 2
+  variant: rsph
+  resolution: 50
+  quantity: metric
+  metric: beta_error_deg
+  absolute: true
+  max: 0.5
+  reason: "|beta - beta_exact| <= 0.5 deg; measured -0.129 deg at 50, margin 0.37 deg"
+
+- id: wedge-2d-rsph-pressure-plateau-50
+  case: wedge
+  dim: 2
+  variant: rsph
+  resolution: 50
+  quantity: metric
+  metric: p2_p1_error
+  absolute: true
+  max: 0.02
+  reason: "plateau p2/p1 within 2% of 3.771; measured +0.30% at 50, margin 1.7%"
+
+- id: wedge-2d-rsph-mass-balance-50
+  case: wedge
+  dim: 2
+  variant: rsph
+  resolution: 50
+  quantity: conservation
+  metric: mass
+  max: 1.0e-12
+  reason: "inflow - outflow, the remaps' own drift booked apart; measured 2.4e-15"
+
 # The wedge sweep (issue 6): M = 3 at theta = 10, 15, 25 deg and M = 2 at 10, 15, 20 deg, each at
 # resolution 50 (~15-40 s of one core). Exact beta from reference::ObliqueShock, weak branch:
 # M3: 27.383, 32.240, 44.136; M2: 39.314, 45.344, 53.423 deg. Measured 2026-12-14. M = 3,

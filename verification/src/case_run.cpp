@@ -227,7 +227,38 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
     std::optional<sv::Regularizer<Dim>> regularizer;
     sv::ConservationErrors<Dim> start_change;
     if (prepared.regularization) {
-      regularizer.emplace(*prepared.regularization, sim.boundary());
+      // The flow cases: no lattice node inside a body (the inflow buffer lies outside the box,
+      // whose lattice the regularization fills).
+      sv::BodyPredicate<Dim> inside_body;
+      if constexpr (Dim == 2) {
+        if (prepared.flow) {
+          inside_body = [bodies = prepared.flow->bodies](const sv::Vec<2>& x) {
+            for (const auto& b : bodies) {
+              if (sv::inside(b, x)) return true;
+            }
+            return false;
+          };
+        }
+      }
+      // Past the exit the stream is aimed at (the outflow face across the inflow's axis) the
+      // lattice reaches 3 coarse spacings beyond the deletion plane, so that mass flowing out can
+      // land beyond it and be removed at the next transfer. A lattice ending at the plane
+      // scatters it back in (the scatter spreads each particle over ~2 cells), and the flow
+      // piled up until the wedge's shock stood at 72 deg. The other exits (the wedge's top, a
+      // mostly tangential stream) keep the box: extended, the scatter bled the tangential
+      // stream's mass out through them (p2 8% low). Upper faces only: nodes are laid from
+      // box.lo, which must not move.
+      sv::WallSpec<Dim> domain = sim.boundary();
+      if (prepared.boundary.inflow) {
+        const auto& plan = *prepared.regularization;
+        const double coarse = plan.levels.h0 / plan.levels.eta;
+        for (const auto& o : prepared.boundary.outflows) {
+          if (o.side == 1 && o.axis == prepared.boundary.inflow->axis) {
+            domain.box.hi[o.axis] += 3.0 * coarse;
+          }
+        }
+      }
+      regularizer.emplace(*prepared.regularization, domain, inside_body);
       start_change = regularizer->start(sim);
     }
     sv::ConservationLog<Dim> log(folder / "conservation.csv", sim.initial_totals());

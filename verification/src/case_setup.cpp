@@ -241,12 +241,6 @@ PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& re
       throw ParameterError("--dim: case " + request.case_name + " runs in 2 dimensions only");
     }
   }
-  if (out.regularization && out.flow) {
-    // The regularization lattice knows the box faces only: it would put particles inside bodies
-    // and in the inflow buffer. Refused until it learns them (issue of the flow cases).
-    throw ParameterError("variant " + request.variant + ": regularization is not available yet for "
-                         "the flow cases (bodies, inflow and outflow); use a variant without it");
-  }
   p.check_all_used();
   return out;
 }
