@@ -356,7 +356,7 @@
   absolute: true
   max: 1.0
   label: slow
-  reason: "the angle error decreases with resolution: |error| at 200 / at 100; measured TBD"
+  reason: "FAILS, kept to show it: |error| at 200 / at 100 measured 0.0933 / 0.0860 = 1.08; the error plateaus near 0.09 deg at 100-200, with the fit over y < 0.5 too (0.073, 0.086)"
 
 # Regularized SPH on the wedge (issue 7): rsph at 50, its lattice reaching 3 coarse spacings past
 # the right exit (case_run.cpp). Measured 2026-12-20: beta -0.129 deg, p2/p1 +0.30%, rho2/rho1
@@ -485,7 +485,7 @@
   absolute: true
   max: 0.5
   label: slow
-  reason: "FAILS, kept to show it: beta_exact 52.014 deg, measured +4.35 deg; from t = 1.2 the flow piles up where the ramp meets the exits (top exit subsonic, normal Mach 0.70) and blocks the region behind the shock"
+  reason: "FAILS, kept to show it: beta_exact 52.014 deg, measured +4.68 deg; from t = 1.2 the flow piles up where the ramp meets the exits (top exit subsonic, normal Mach 0.70) and blocks the region behind the shock"
 
 # The Mach 3 wind tunnel with a step (issue 6): the pressure in the step's lower corner at t = 4
 # against the Rayleigh pitot ratio p02/p1 = 12.061 (NACA 1135 eq. 100, M = 3, gamma = 1.4).

@@ -280,6 +280,7 @@ def comparison(suite, colours, images):
         "over the resolution ladder.</p>"
     )
     out.append(page.table(head, rows, row_classes=classes, numeric=(2, 3, 4, 6, 7)))
+    out.append(metrics_comparison(suite, colours))
     if panels:
         out.append("<h3>Accuracy against cost</h3>")
         out.append(
@@ -299,3 +300,57 @@ def comparison(suite, colours, images):
         )
     out.append("</section>")
     return "".join(out)
+
+
+# The case metrics the comparison shows (verification/src/variant_comparison.cpp lists the same).
+COMPARISON_METRICS = (
+    "beta_error_deg", "p2_p1_error", "rho2_rho1_error", "corner_pressure_error", "bow_shock_standoff",
+    "mach_stem_height", "reflected_shock_roof_x", "reflected_shock_step_x", "step_top_entropy",
+    "shock_radius_error", "post_shock_density_error", "contact_width",
+)
+
+
+def metrics_comparison(suite, colours):
+    """Per case with metrics: the finest ladder run of each variant, its particles, wall time and
+    metrics (the flow cases have no L1 against an exact solution; these are their figures)."""
+    out = []
+    for case, dim in suite.cases():
+        rows, keys = [], []
+        for v in suite.variants:
+            ladder = sorted(
+                [r for r in suite.runs if (r.case, r.dim, r.variant) == (case, dim, v) and r.ok and not r.overrides],
+                key=_res,
+            )
+            if not ladder:
+                continue
+            fin = ladder[-1]
+            m = fin.metrics if isinstance(fin.metrics, dict) else {}
+            for k in COMPARISON_METRICS:
+                if isinstance(m.get(k), (int, float)) and not isinstance(m.get(k), bool) and k not in keys:
+                    keys.append(k)
+            rows.append((v, fin, m))
+        if not keys:
+            continue
+        keys = [k for k in COMPARISON_METRICS if k in keys]
+        table = [
+            [
+                f'<span style="color:{colours[v][0]}">■</span> {esc(v)}',
+                esc(fin.n_label),
+                esc(style.fmt(fin.info.get("particles"))),
+                esc(style.fmt(fin.info.get("particles_final", fin.info.get("final_particles")))),
+                esc(style.fmt_seconds(_wall(fin)) if _wall(fin) else "–"),
+            ]
+            + [esc(style.fmt(m.get(k), 4)) for k in keys]
+            for v, fin, m in rows
+        ]
+        out.append(f"<h4>{esc(style.case_title(case, dim))}: case metrics of the finest runs</h4>")
+        out.append(
+            page.table(
+                ["Variant", "n", "Particles at start", "at the end", "Wall time"] + keys,
+                table,
+                numeric=tuple(range(1, 5 + len(keys))),
+            )
+        )
+    if not out:
+        return ""
+    return "<h3>Case metrics</h3>" + "".join(out)

@@ -55,6 +55,14 @@ inline verification::ProcessResult run_reports_module(const std::vector<std::str
 }
 
 // The folder of the running executable, where the bench_* suites are built next to it.
+// This program's own path (its runs are children of it, whatever its file is called); "shockbench"
+// beside the working directory if /proc is not there.
+inline std::filesystem::path executable_path() {
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::filesystem::current_path() / "shockbench" : self;
+}
+
 inline std::filesystem::path executable_dir() {
   std::error_code ec;
   const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);

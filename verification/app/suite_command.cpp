@@ -185,7 +185,7 @@ int run_suite_command(const SuiteOptions& o, bool compare) {
 
   sv::SuiteRunOptions ro;
   ro.out = out;
-  ro.program = executable_dir() / "shockbench";
+  ro.program = executable_path();
   ro.case_dir = case_dir;
   const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
   ro.jobs = o.jobs > 0 ? o.jobs : cores;

@@ -17,6 +17,17 @@ nlohmann::json number_or_null(double v) {
 
 }  // namespace
 
+const std::vector<std::string>& comparison_metrics() {
+  static const std::vector<std::string> keys = {
+      "beta_error_deg",           "p2_p1_error",
+      "rho2_rho1_error",          "corner_pressure_error",
+      "bow_shock_standoff",       "mach_stem_height",
+      "reflected_shock_roof_x",   "reflected_shock_step_x",
+      "step_top_entropy",         "shock_radius_error",
+      "post_shock_density_error", "contact_width"};
+  return keys;
+}
+
 std::vector<CaseComparison> compare_variants(const SuitePlan& plan,
                                              const std::vector<RunOutcome>& outcomes,
                                              const std::vector<SuiteFit>& fits) {
@@ -37,9 +48,15 @@ std::vector<CaseComparison> compare_variants(const SuitePlan& plan,
       if (existing.variant == r.request.variant) row = &existing;
     }
     if (!row) {
-      c.rows.push_back({r.request.variant, 0.0, 0, 0.0, 0.0, 0.0,
+      c.rows.push_back({r.request.variant,
+                        0.0,
+                        0,
+                        0.0,
+                        0.0,
+                        0.0,
                         std::vector<double>(kFields.size(), kNaN),
-                        std::vector<double>(kFields.size(), kNaN)});
+                        std::vector<double>(kFields.size(), kNaN),
+                        {}});
       row = &c.rows.back();
     }
     const RunOutcome& o = outcomes[i];
@@ -49,6 +66,12 @@ std::vector<CaseComparison> compare_variants(const SuitePlan& plan,
     row->particles = o.run.value("particles", std::size_t{0});
     row->neighbours = o.run.value("mean_neighbours", 0.0);
     row->wall_s = o.run.value("wall_s", 0.0);
+    row->metrics.clear();
+    for (const auto& key : comparison_metrics()) {
+      if (o.metrics.contains(key) && o.metrics[key].is_number()) {
+        row->metrics[key] = o.metrics[key].get<double>();
+      }
+    }
     for (std::size_t f = 0; f < kFields.size(); ++f) {
       row->l1[f] = kNaN;
       for (const ErrorRow& e : o.errors) {
@@ -126,6 +149,38 @@ std::string comparison_table(const std::vector<CaseComparison>& cases) {
       }
       out += "\n";
     }
+    // The case metrics of the finest runs, where there are any.
+    std::vector<std::string> shown;
+    for (const auto& key : comparison_metrics()) {
+      for (const auto& row : c.rows) {
+        if (row.metrics.count(key)) {
+          shown.push_back(key);
+          break;
+        }
+      }
+    }
+    if (shown.empty()) continue;
+    std::snprintf(line, sizeof line, "  %-16s %6s", "metrics", "res");
+    out += line;
+    for (const auto& key : shown) {
+      std::snprintf(line, sizeof line, " %22s", key.c_str());
+      out += line;
+    }
+    out += "\n";
+    for (const auto& row : c.rows) {
+      std::snprintf(line, sizeof line, "  %-16s %6g", row.variant.c_str(), row.resolution);
+      out += line;
+      for (const auto& key : shown) {
+        const auto it = row.metrics.find(key);
+        if (it != row.metrics.end()) {
+          std::snprintf(line, sizeof line, " %22.5g", it->second);
+        } else {
+          std::snprintf(line, sizeof line, " %22s", "-");
+        }
+        out += line;
+      }
+      out += "\n";
+    }
   }
   return out;
 }
@@ -147,7 +202,8 @@ nlohmann::json comparison_json(const std::vector<CaseComparison>& cases) {
                       {"wall_s", row.wall_s},
                       {"ladder_wall_s", row.ladder_wall_s},
                       {"L1", l1},
-                      {"order", order}});
+                      {"order", order},
+                      {"metrics", row.metrics}});
     }
     nlohmann::json best = nlohmann::json::object();
     for (std::size_t f = 0; f < c.fields.size(); ++f) best[c.fields[f]] = c.best[f];

@@ -216,6 +216,36 @@ TEST(VariantComparison, TheSmallestErrorAtTheCommonFinestResolutionIsBest) {
   EXPECT_NE(table.find("*"), std::string::npos) << table;
 }
 
+// The flow cases have no L1 against an exact solution: the comparison shows their metrics (the
+// finest run's), and only the metrics some run has.
+TEST(VariantComparison, ShowsTheFinestRunsCaseMetrics) {
+  SuiteSelection s;
+  s.cases = {"wedge:2"};
+  s.variants = {"standard", "rsph"};
+  const SuitePlan plan = plan_suite(CaseLibrary::embedded(), s, {});
+  std::vector<RunOutcome> outcomes;
+  for (const auto& r : plan.runs) {
+    RunOutcome o;
+    o.ok = true;
+    o.run = {{"wall_s", 1.0}, {"particles", 100}};
+    const double sign = r.request.variant == "rsph" ? -1.0 : 1.0;
+    o.metrics = {{"beta_error_deg", sign * 10.0 / r.request.resolution}, {"detached", false}};
+    outcomes.push_back(o);
+  }
+  const auto cases = compare_variants(plan, outcomes, fit_suite(plan, outcomes));
+  ASSERT_EQ(cases.size(), 1u);
+  for (const auto& row : cases[0].rows) {
+    ASSERT_EQ(row.metrics.count("beta_error_deg"), 1u) << row.variant;
+    const double expected = (row.variant == "rsph" ? -10.0 : 10.0) / row.resolution;
+    EXPECT_EQ(row.metrics.at("beta_error_deg"), expected) << row.variant;
+    EXPECT_EQ(row.metrics.count("detached"), 0u);  // not a listed number
+  }
+  const std::string table = comparison_table(cases);
+  EXPECT_NE(table.find("beta_error_deg"), std::string::npos) << table;
+  EXPECT_EQ(table.find("corner_pressure_error"), std::string::npos) << table;
+  EXPECT_EQ(comparison_json(cases)[0]["variants"][0]["metrics"].size(), 1u);
+}
+
 TEST(SuiteRunner, ARunWhoseProcessDiesFailsAloneAndTheSuiteGoesOn) {
   namespace fs = std::filesystem;
   const fs::path out =

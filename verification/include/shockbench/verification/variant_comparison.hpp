@@ -4,6 +4,7 @@
 // ladder, wall time, particles and neighbours per particle; and per field the variant with the
 // smallest error.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,14 @@ struct VariantRow {
   double ladder_wall_s = 0.0;  // of every run of the ladder
   std::vector<double> l1;      // per field, the finest run's L1 (particle weighting); NaN if none
   std::vector<double> order;   // per field, the fitted order; NaN if no fit
+  // The finest run's case metrics among comparison_metrics() (the wedge's angle error, the wind
+  // tunnel's features, Sedov's radius error, ...): the figures of the cases without an exact
+  // solution at the particles.
+  std::map<std::string, double> metrics;
 };
+
+// Metric keys the comparison shows when a run has them, in this order.
+const std::vector<std::string>& comparison_metrics();
 
 struct CaseComparison {
   std::string case_name;
