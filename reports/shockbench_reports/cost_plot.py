@@ -8,8 +8,9 @@ from matplotlib.lines import Line2D
 from . import style
 
 
-def plot_accuracy_cost(panels, colours, ylabel, title, out_png):
-    """panels: list of (panel title, {variant: [(wall_s, error, n_label), ...]})."""
+def plot_accuracy_cost(panels, colours, ylabel, title, out_png, xlabel="wall time (s)"):
+    """panels: list of (panel title, {variant: [(cost, error, n_label), ...]}); the cost is the
+    wall time in seconds unless xlabel says otherwise (the particle count)."""
     ncol = min(3, len(panels))
     nrow = math.ceil(len(panels) / ncol)
     # Wide enough for the title and the legend even with one panel; the legend's rows of
@@ -39,7 +40,7 @@ def plot_accuracy_cost(panels, colours, ylabel, title, out_png):
         ax.set_yscale("log")
         ax.grid(True, which="both", alpha=0.25)
         ax.set_title(name)
-        ax.set_xlabel("wall time (s)")
+        ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel)
         ax.margins(0.12)
         style.log_ticks(ax, "y")
@@ -57,3 +58,8 @@ def plot_accuracy_cost(panels, colours, ylabel, title, out_png):
         left=0.8 / width, right=0.98, bottom=0.55 / height, top=1 - (top + 0.3) / height, wspace=0.3, hspace=0.5
     )
     return style.save(fig, out_png)
+
+
+def plot_accuracy_particles(panels, colours, ylabel, title, out_png):
+    """The same against the particle count (panels hold (particles, error, n_label))."""
+    return plot_accuracy_cost(panels, colours, ylabel, title, out_png, xlabel="particles at the end of the run")

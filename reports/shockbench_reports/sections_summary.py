@@ -3,7 +3,7 @@
 import datetime
 
 from . import page, style
-from .cost_plot import plot_accuracy_cost
+from .cost_plot import plot_accuracy_cost, plot_accuracy_particles
 from .run_plots import norm_text
 from .suite import fmt_resolution, pick_row
 
@@ -199,20 +199,28 @@ def comparison(suite, colours, images):
     out.append(
         page.table(["Variant", "Runs ok", "Gates passed", "Wall time (all runs)"], vrows, numeric=(1, 2, 3))
     )
-    rows, classes, panels, note = [], [], [], ""
+    rows, classes, panels, count_panels, note = [], [], [], [], ""
     for case, dim in suite.cases():
-        series, block = {}, []
+        series, counts, block = {}, {}, []
         for v in suite.variants:
             runs = sorted([r for r in suite.runs if (r.case, r.dim, r.variant) == (case, dim, v)], key=_res)
             ok = [r for r in runs if r.ok]
             pts = []
+            by_count = []
             for r in ok:
+                if r.overrides:
+                    continue
                 row = pick_row(r.errors, "rho")
                 if row and _wall(r):
                     pts.append((_wall(r), row.get("L1"), r.n_label))
                     note = note or norm_text(dict(row, mask="each run's own (see its errors table)"))
+                n = r.info.get("particles_final", r.info.get("particles"))
+                if row and isinstance(n, (int, float)) and n > 0:
+                    by_count.append((float(n), row.get("L1"), r.n_label))
             if pts:
                 series[v] = pts
+            if by_count:
+                counts[v] = by_count
             if not runs:
                 continue
             fin = ok[-1] if ok else None
@@ -263,6 +271,8 @@ def comparison(suite, colours, images):
             classes.append("failed" if b[8] else "")
         if series:
             panels.append((style.case_title(case, dim), series))
+        if counts:
+            count_panels.append((style.case_title(case, dim), counts))
     head = [
         "Case",
         "Variant",
@@ -295,6 +305,23 @@ def comparison(suite, colours, images):
                 ),
                 "Accuracy against cost",
                 esc(note),
+                cost=5,
+            )
+        )
+    if count_panels:
+        out.append("<h3>Accuracy against particle count</h3>")
+        out.append(
+            images.request(
+                "accuracy-particles.png",
+                plot_accuracy_particles,
+                (
+                    count_panels,
+                    colours,
+                    "L1 error of ρ",
+                    "L1 error of density against the particle count at the end of the run, per variant",
+                ),
+                "Accuracy against particle count",
+                esc(note + ". The particle count at the end: regularization with levels sets it by the refinement."),
                 cost=5,
             )
         )
