@@ -251,8 +251,8 @@
 
 # The oblique wedge (issue 6): M = 3, theta = 20 deg, beta_exact = 37.764 deg (NACA 1135 weak
 # branch, reference::ObliqueShock), p2/p1 = 3.771, rho2/rho1 = 2.418. Measured 2026-12-14.
-# Resolution 50 runs in ~15 s of one core (accuracy); the middle of the ladder, 100, in ~3-5
-# minutes (slow).
+# Resolution 50 runs in ~15 s of one core (accuracy); the middle of the ladder, 100, in ~2
+# minutes (slow); 200 in ~20 minutes.
 - id: wedge-2d-beta-50
   case: wedge
   dim: 2
@@ -490,7 +490,7 @@
 # The Mach 3 wind tunnel with a step (issue 6): the pressure in the step's lower corner at t = 4
 # against the Rayleigh pitot ratio p02/p1 = 12.061 (NACA 1135 eq. 100, M = 3, gamma = 1.4).
 # Measured 2026-12-14: 11.69 (-3.1%) at 40, 11.93 (-1.1%) at 80, the middle of the ladder; the
-# 80 run takes ~9 minutes of one core (slow).
+# 80 run takes ~4 minutes of one core (slow). 2026-12-20: 12.05 (-0.13%) at 160.
 - id: windtunnel-step-2d-pitot-80
   case: windtunnel-step
   dim: 2
