@@ -371,9 +371,9 @@ def self_convergence_block(ladders, case):
                 + [esc("–" if order is None else f"{order:.2f}")]
             )
         if grid:
-            cells = {a: (style.fmt(l1, 3), c) for a, _, l1, c in grid}
+            l1_from = {a: l1 for a, _, l1, _ in grid}  # keyed by the coarser rung of each pair
             row = ["density grid, L1 of ρ between rungs"] + ["" for _ in ns]
-            row += [esc(cells[a][0]) if a in cells else "–" for a in ns[:-1]]
+            row += [esc(style.fmt(l1_from[a], 3)) if a in l1_from else "–" for a in ns[:-1]]
             row += [esc("–" if grid_order is None else f"{grid_order:.2f}")]
             rows.append(row)
         out.append(f"<h4>Self-convergence of {esc(v)}</h4>")
@@ -408,16 +408,13 @@ def study_block(all_runs, runs, images):
             )
         )
         head = [key, "L1 of ρ"] + [label for m, label in override_study.METRICS]
-        rows = []
-        for v, r in points:
-            rows.append(
-                [f'<a href="#{esc(r.anchor)}">{esc(f"{v:g}")}</a>', esc(style.fmt(override_study.l1_rho(r), 4))]
-                + [esc(style.fmt((r.metrics or {}).get(m), 4)) for m, _ in override_study.METRICS]
-            )
-        for label, r in refs:
-            rows.append(
-                [esc(label), esc(style.fmt(override_study.l1_rho(r), 4))]
-                + [esc(style.fmt((r.metrics or {}).get(m), 4)) for m, _ in override_study.METRICS]
-            )
+
+        def row(first_cell, r):
+            return [first_cell, esc(style.fmt(override_study.l1_rho(r), 4))] + [
+                esc(style.fmt((r.metrics or {}).get(m), 4)) for m, _ in override_study.METRICS
+            ]
+
+        rows = [row(f'<a href="#{esc(r.anchor)}">{esc(f"{v:g}")}</a>', r) for v, r in points]
+        rows += [row(esc(label), r) for label, r in refs]
         out.append(page.table(head, rows, numeric=tuple(range(1, len(head)))))
     return "".join(out)

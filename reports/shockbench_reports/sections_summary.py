@@ -342,7 +342,7 @@ def metrics_comparison(suite, colours):
     metrics (the flow cases have no L1 against an exact solution; these are their figures)."""
     out = []
     for case, dim in suite.cases():
-        rows, keys = [], []
+        rows = []
         for v in suite.variants:
             ladder = sorted(
                 [r for r in suite.runs if (r.case, r.dim, r.variant) == (case, dim, v) and r.ok and not r.overrides],
@@ -351,14 +351,14 @@ def metrics_comparison(suite, colours):
             if not ladder:
                 continue
             fin = ladder[-1]
-            m = fin.metrics if isinstance(fin.metrics, dict) else {}
-            for k in COMPARISON_METRICS:
-                if isinstance(m.get(k), (int, float)) and not isinstance(m.get(k), bool) and k not in keys:
-                    keys.append(k)
-            rows.append((v, fin, m))
+            rows.append((v, fin, fin.metrics if isinstance(fin.metrics, dict) else {}))
+        keys = [
+            k
+            for k in COMPARISON_METRICS
+            if any(isinstance(m.get(k), (int, float)) and not isinstance(m.get(k), bool) for _, _, m in rows)
+        ]
         if not keys:
             continue
-        keys = [k for k in COMPARISON_METRICS if k in keys]
         table = [
             [
                 f'<span style="color:{colours[v][0]}">■</span> {esc(v)}',

@@ -36,18 +36,6 @@ double OutflowBoundary<Dim>::layer(double reach) const {
 }
 
 template <int Dim>
-Vec<Dim> OutflowBoundary<Dim>::shift_of(double L) const {
-  Vec<Dim> s = Vec<Dim>::Zero();
-  for (int k = 0; k < Dim; ++k) {
-    if (k == spec_.axis) continue;
-    const double t = L * spec_.slope[k];
-    s[k] = spec_.row_spacing > 0.0 ? spec_.row_spacing * std::round(t / spec_.row_spacing) : t;
-  }
-  s[spec_.axis] = sign_ * L;
-  return s;
-}
-
-template <int Dim>
 BoundaryFlux<Dim> OutflowBoundary<Dim>::remove(ParticleSet<Dim>& particles, std::size_t n_real) {
   if (n_real > particles.size()) {
     throw std::invalid_argument("outflow remove: n_real exceeds the particle count");
@@ -80,9 +68,11 @@ std::size_t OutflowBoundary<Dim>::make_ghosts(ParticleSet<Dim>& particles, std::
     throw std::invalid_argument("outflow ghosts: n_real exceeds the particle count");
   }
   const double L = layer(reach);
-  shift_ = sign_ * L;
-  tangential_ = shift_of(L);
-  tangential_[spec_.axis] = 0.0;
+  for (int k = 0; k < Dim; ++k) {
+    const double t = L * spec_.slope[k];  // rounded to whole rows, so a lattice continues
+    shift_[k] = spec_.row_spacing > 0.0 ? spec_.row_spacing * std::round(t / spec_.row_spacing) : t;
+  }
+  shift_[spec_.axis] = sign_ * L;
   parent_.clear();
   const int axis = spec_.axis;
   for (std::size_t i = 0; i < n_real; ++i) {
@@ -91,11 +81,7 @@ std::size_t OutflowBoundary<Dim>::make_ghosts(ParticleSet<Dim>& particles, std::
     // parent: its copy would land among the layer's own.
     const double distance = sign_ * (exit_ - particles.x[i][axis]);
     if (!(distance >= 0.0 && distance < L)) continue;
-    if (accept) {
-      Vec<Dim> x = particles.x[i] + tangential_;
-      x[axis] += shift_;
-      if (!accept(x)) continue;
-    }
+    if (accept && !accept(particles.x[i] + shift_)) continue;
     parent_.push_back(i);
   }
   offset_ = particles.size();
@@ -115,8 +101,7 @@ void OutflowBoundary<Dim>::update(ParticleSet<Dim>& particles) const {
   });
   for (std::size_t g = 0; g < n; ++g) {
     const std::size_t i = offset_ + g;
-    particles.x[i] += tangential_;
-    particles.x[i][spec_.axis] += shift_;
+    particles.x[i] += shift_;
     particles.id[i] = outflow_ghost_id(particles.id[parent_[g]]);
   }
 }

@@ -112,12 +112,7 @@ void Simulation<Dim>::make_boundary_blocks(StepReport& report) {
     if constexpr (Dim == 2) {
       // A wall crossing the exit at an angle (the wedge's ramp) would get shifted copies inside.
       if (!spec_.bodies.empty()) {
-        outside_bodies = [this](const Vec<2>& x) {
-          for (const auto& b : spec_.bodies) {
-            if (inside(b, x)) return false;
-          }
-          return true;
-        };
+        outside_bodies = [this](const Vec<2>& x) { return !inside_any(spec_.bodies, x); };
       }
     }
     for (auto& o : outflows_) {

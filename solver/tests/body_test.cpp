@@ -106,6 +106,20 @@ TEST(Body, InsideAgreesWithCrossingNumberAndWithTheStepGeometry) {
   EXPECT_GT(checked, 10000);
 }
 
+// inside_any: inside one of several bodies, against each body's own test.
+TEST(Body, InsideAnyIsTheUnionOfTheBodies) {
+  const std::vector<Body> bodies = {test::diamond(Vec<2>(0, 0), 1.0),
+                                    test::diamond(Vec<2>(3, 0), 1.0)};
+  EXPECT_TRUE(inside_any(bodies, Vec<2>(0.1, 0.1)));
+  EXPECT_TRUE(inside_any(bodies, Vec<2>(3.1, -0.1)));
+  EXPECT_FALSE(inside_any(bodies, Vec<2>(1.5, 0.0)));
+  EXPECT_FALSE(inside_any({}, Vec<2>(0.0, 0.0)));
+  for (int i = 0; i < 50; ++i) {
+    const Vec<2> p(-1.5 + 0.11 * i, 0.37 - 0.013 * i);
+    EXPECT_EQ(inside_any(bodies, p), inside(bodies[0], p) || inside(bodies[1], p)) << p.transpose();
+  }
+}
+
 TEST(Body, PointsOnTheOutlineAreOutside) {
   const Body d = test::diamond(Vec<2>(0, 0), 1.0);
   EXPECT_FALSE(inside(d, Vec<2>(1, 0)));      // a vertex

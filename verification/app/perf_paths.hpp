@@ -54,19 +54,17 @@ inline verification::ProcessResult run_reports_module(const std::vector<std::str
   return verification::run_process(argv, po);
 }
 
-// The folder of the running executable, where the bench_* suites are built next to it.
 // This program's own path (its runs are children of it, whatever its file is called); "shockbench"
-// beside the working directory if /proc is not there.
+// in the working directory if /proc is not there.
 inline std::filesystem::path executable_path() {
   std::error_code ec;
   const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
   return ec ? std::filesystem::current_path() / "shockbench" : self;
 }
 
+// The folder of the running executable, where the bench_* suites are built next to it.
 inline std::filesystem::path executable_dir() {
-  std::error_code ec;
-  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::filesystem::current_path() : self.parent_path();
+  return executable_path().parent_path();
 }
 
 // `perf record` (perf_record_command.cpp), registered by add_perf_command.

@@ -233,10 +233,7 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
       if constexpr (Dim == 2) {
         if (prepared.flow) {
           inside_body = [bodies = prepared.flow->bodies](const sv::Vec<2>& x) {
-            for (const auto& b : bodies) {
-              if (sv::inside(b, x)) return true;
-            }
-            return false;
+            return sv::inside_any(bodies, x);
           };
         }
       }

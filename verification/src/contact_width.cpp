@@ -9,9 +9,9 @@ namespace shockbench::verification {
 
 namespace {
 
-// First x, scanning the sorted (x, rho) pairs from `from` in steps of `dir`, where rho falls
-// below `level` (left to right) or rises above it (right to left), by linear interpolation
-// between the two particles around the crossing. NaN if it never crosses.
+// First x, scanning the sorted (x, rho) pairs from the left (from_left) or from the right, where
+// rho falls below `level` (from the left) or rises above it (from the right), by linear
+// interpolation between the two particles around the crossing. NaN if it never crosses.
 double crossing(const std::vector<std::pair<double, double>>& xr, double level, bool from_left) {
   const std::size_t n = xr.size();
   for (std::size_t k = 1; k < n; ++k) {

@@ -44,8 +44,7 @@ DensityGrid density_grid(const solver::ParticleSet<2>& p, std::size_t n,
   for (std::size_t j = 0; j < ny; ++j) {
     for (std::size_t k = 0; k < nx; ++k) {
       const solver::Vec<2> c(x0 + (double(k) + 0.5) * dx, y0 + (double(j) + 0.5) * dy);
-      bool solid = false;
-      for (const auto& b : bodies) solid = solid || solver::inside(b, c);
+      const bool solid = solver::inside_any(bodies, c);
       const std::size_t at = j * nx + k;
       if (!solid && den[at] > 0.0) g.rho[at] = num[at] / den[at];
     }

@@ -19,6 +19,7 @@
 // YAML parsing lives elsewhere; this is the validated geometry.
 
 #include <cstddef>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,14 @@ BodyLocation locate(const Body& body, const Vec<2>& p);
 
 inline bool inside(const Body& body, const Vec<2>& p) {
   return locate(body, p).inside;
+}
+
+// True if p lies inside any of the bodies.
+inline bool inside_any(std::span<const Body> bodies, const Vec<2>& p) {
+  for (const auto& b : bodies) {
+    if (inside(b, p)) return true;
+  }
+  return false;
 }
 
 }  // namespace shockbench::solver

@@ -61,10 +61,9 @@ struct OutflowSpec {
   // rounded to a whole number of row_spacing when that is > 0 (so a lattice still continues).
   // A wall that crosses the exit at an angle needs it: with a shift normal to the face, the
   // copies of the fluid along an inclined wall land L / tan(angle) off the wall, leaving a
-  // layer along it above the exit plane with neither copies nor mirrors. Where the exit is
-  // subsonic (the wedge's top at theta = 30 deg) that hole made the flow pile up in the corner
-  // until the whole region behind the shock was blocked. With the slope of the wall the copies
-  // continue the fluid along it, and along the streamlines beside it.
+  // layer along it beyond the exit plane with neither copies nor mirrors (outflow_test). With
+  // the slope of the wall the copies continue the fluid along it, and along the streamlines
+  // beside it.
   Vec<Dim> slope = Vec<Dim>::Zero();
 };
 
@@ -102,8 +101,6 @@ class OutflowBoundary {
 
   // Layer thickness for a given reach: the smallest multiple of spec.row_spacing >= reach.
   double layer(double reach) const;
-  // The whole shift of the copies for a layer of thickness L (normal and tangential parts).
-  Vec<Dim> shift_of(double L) const;
   double exit_plane() const { return exit_; }  // x_exit
   // True if x lies beyond the deletion plane (remove() would delete a real particle there).
   bool is_beyond(const Vec<Dim>& x) const { return beyond(x); }
@@ -118,8 +115,9 @@ class OutflowBoundary {
   OutflowSpec<Dim> spec_;
   double sign_ = 1.0;  // +1: flow leaves along +axis
   double exit_ = 0.0;
-  double shift_ = 0.0;                      // signed L of the last make_ghosts
-  Vec<Dim> tangential_ = Vec<Dim>::Zero();  // its tangential part (slope, rounded)
+  // The copies' shift of the last make_ghosts: signed L along the axis, the slope's rounded
+  // tangential part across it.
+  Vec<Dim> shift_ = Vec<Dim>::Zero();
   std::size_t offset_ = 0;
   std::vector<std::size_t> parent_;
   std::vector<std::uint8_t> keep_;  // scratch of remove(), grows only
