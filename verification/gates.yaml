@@ -250,9 +250,9 @@
   reason: "the integrator never changes masses and the scatter's own drift (2e-16) is booked apart; measured 0"
 
 # The oblique wedge (issue 6): M = 3, theta = 20 deg, beta_exact = 37.764 deg (NACA 1135 weak
-# branch, reference::ObliqueShock), p2/p1 = 3.771, rho2/rho1 = 2.418. Measured 2026-12-14.
-# Resolution 50 runs in ~15 s of one core (accuracy); the middle of the ladder, 100, in ~2
-# minutes (slow); 200 in ~20 minutes.
+# branch, reference::ObliqueShock), p2/p1 = 3.771, rho2/rho1 = 2.418. Measured 2026-12-20, with
+# departures at the exits (outflow.hpp). Resolution 50 runs in ~15 s of one core (accuracy); the
+# middle of the ladder, 100, in ~2 minutes (slow); 200 in ~14 minutes.
 - id: wedge-2d-beta-50
   case: wedge
   dim: 2
@@ -261,7 +261,7 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "|beta - beta_exact| <= 0.5 deg; measured 0.108 deg at 50, margin 0.39 deg"
+  reason: "|beta - beta_exact| <= 0.5 deg; measured 0.105 deg at 50, margin 0.39 deg"
 
 - id: wedge-2d-pressure-plateau-50
   case: wedge
@@ -290,7 +290,7 @@
   quantity: conservation
   metric: mass
   max: 1.0e-12
-  reason: "M - M0 = inflow - outflow (boundary_spec.hpp) to round-off; measured 1.47e-14"
+  reason: "M - M0 = inflow - outflow (boundary_spec.hpp) to round-off; measured 1.2e-14"
 
 - id: wedge-2d-energy-balance-50
   case: wedge
@@ -299,7 +299,7 @@
   quantity: conservation
   metric: energy
   max: 1.0e-3
-  reason: "E - E0 - W = inflow - outflow to the integrator's error; measured 1.33e-4, margin 7x"
+  reason: "E - E0 - W = inflow - outflow to the integrator's error; measured 7.5e-5, margin 13x"
 
 - id: wedge-2d-beta-100
   case: wedge
@@ -310,7 +310,7 @@
   absolute: true
   max: 0.5
   label: slow
-  reason: "the issue's gate at the middle resolution; measured 0.086 deg at 100, margin 0.41 deg"
+  reason: "the issue's gate at the middle resolution; measured 0.0857 deg at 100, margin 0.41 deg"
 
 - id: wedge-2d-pressure-plateau-100
   case: wedge
@@ -321,7 +321,7 @@
   absolute: true
   max: 0.02
   label: slow
-  reason: "plateau p2/p1 within 2%; measured -0.098% at 100, margin 1.9%"
+  reason: "plateau p2/p1 within 2%; measured -0.29% at 100, margin 1.7%"
 
 - id: wedge-2d-density-plateau-100
   case: wedge
@@ -332,7 +332,7 @@
   absolute: true
   max: 0.02
   label: slow
-  reason: "plateau rho2/rho1 within 2%; measured -0.084% at 100, margin 1.9%"
+  reason: "plateau rho2/rho1 within 2%; measured -0.21% at 100, margin 1.8%"
 
 - id: wedge-2d-beta-error-falls-50-100
   case: wedge
@@ -344,7 +344,7 @@
   absolute: true
   max: 1.0
   label: slow
-  reason: "the angle error decreases with resolution: |error| at 100 / at 50; measured 0.086 / 0.108 = 0.80"
+  reason: "the angle error decreases with resolution: |error| at 100 / at 50; measured 0.0857 / 0.105 = 0.81"
 
 - id: wedge-2d-beta-error-falls-100-200
   case: wedge
@@ -356,11 +356,12 @@
   absolute: true
   max: 1.0
   label: slow
-  reason: "FAILS, kept to show it: |error| at 200 / at 100 measured 0.0933 / 0.0860 = 1.08; the error plateaus near 0.09 deg at 100-200, with the fit over y < 0.5 too (0.073, 0.086)"
+  reason: "|error| at 200 / at 100; measured 0.0768 / 0.0857 = 0.90 (1.08 with copies at the exits, whose seam piled the flow up at 200)"
 
 # Regularized SPH on the wedge (issue 7): rsph at 50, its lattice reaching 3 coarse spacings past
-# the right exit (case_run.cpp). Measured 2026-12-20: beta -0.129 deg, p2/p1 +0.30%, rho2/rho1
-# +0.24% (standard: +0.108 deg, -0.27%, -0.16%).
+# the right exit (case_run.cpp). Measured 2026-12-20 with departures at the exits: beta -0.217 deg,
+# p2/p1 -0.29%, rho2/rho1 -0.17% (standard: +0.105 deg, -0.27%, -0.16%; with copies rsph gave
+# -0.129 deg, +0.30%).
 - id: wedge-2d-rsph-beta-50
   case: wedge
   dim: 2
@@ -370,7 +371,7 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "|beta - beta_exact| <= 0.5 deg; measured -0.129 deg at 50, margin 0.37 deg"
+  reason: "|beta - beta_exact| <= 0.5 deg; measured -0.217 deg at 50, margin 0.28 deg"
 
 - id: wedge-2d-rsph-pressure-plateau-50
   case: wedge
@@ -381,7 +382,7 @@
   metric: p2_p1_error
   absolute: true
   max: 0.02
-  reason: "plateau p2/p1 within 2% of 3.771; measured +0.30% at 50, margin 1.7%"
+  reason: "plateau p2/p1 within 2% of 3.771; measured -0.29% at 50, margin 1.7%"
 
 - id: wedge-2d-rsph-mass-balance-50
   case: wedge
@@ -391,12 +392,11 @@
   quantity: conservation
   metric: mass
   max: 1.0e-12
-  reason: "inflow - outflow, the remaps' own drift booked apart; measured 2.4e-15"
+  reason: "inflow - outflow, the remaps' own drift booked apart; measured 3.9e-15"
 
-# The wedge sweep (issue 6): M = 3 at theta = 10, 15, 25 deg and M = 2 at 10, 15, 20 deg, each at
+# The wedge sweep (issue 6): M = 3 at theta = 10, 15, 25, 30 deg and M = 2 at 10, 15, 20 deg, each at
 # resolution 50 (~15-40 s of one core). Exact beta from reference::ObliqueShock, weak branch:
-# M3: 27.383, 32.240, 44.136; M2: 39.314, 45.344, 53.423 deg. Measured 2026-12-14. M = 3,
-# theta = 30 deg fails and is kept as a slow gate to show it (its reason says why). M = 2,
+# M3: 27.383, 32.240, 44.136, 52.014; M2: 39.314, 45.344, 53.423 deg. Measured 2026-12-20. M = 2,
 # theta = 25 deg is past theta_max (22.97 deg): the harness reports the stand-off instead.
 
 - id: wedge-2d-beta-50-m3-theta10
@@ -408,7 +408,7 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "M = 3, theta = 10 deg, beta_exact = 27.383 deg; measured +0.049 deg at 50, margin 0.45 deg"
+  reason: "M = 3, theta = 10 deg, beta_exact = 27.383 deg; measured +0.0085 deg at 50, margin 0.49 deg"
 
 - id: wedge-2d-beta-50-m3-theta15
   case: wedge
@@ -419,7 +419,7 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "M = 3, theta = 15 deg, beta_exact = 32.24 deg; measured +0.021 deg at 50, margin 0.48 deg"
+  reason: "M = 3, theta = 15 deg, beta_exact = 32.24 deg; measured +0.019 deg at 50, margin 0.48 deg"
 
 - id: wedge-2d-beta-50-m3-theta25
   case: wedge
@@ -430,7 +430,7 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "M = 3, theta = 25 deg, beta_exact = 44.136 deg; measured +0.146 deg at 50, margin 0.35 deg"
+  reason: "M = 3, theta = 25 deg, beta_exact = 44.136 deg; measured +0.160 deg at 50, margin 0.34 deg"
 
 - id: wedge-2d-beta-50-m2-theta10
   case: wedge
@@ -441,7 +441,7 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "M = 2, theta = 10 deg, beta_exact = 39.314 deg; measured +0.140 deg at 50, margin 0.36 deg"
+  reason: "M = 2, theta = 10 deg, beta_exact = 39.314 deg; measured -0.269 deg at 50, margin 0.23 deg"
 
 - id: wedge-2d-beta-50-m2-theta15
   case: wedge
@@ -452,7 +452,7 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "M = 2, theta = 15 deg, beta_exact = 45.344 deg; measured +0.056 deg at 50, margin 0.44 deg"
+  reason: "M = 2, theta = 15 deg, beta_exact = 45.344 deg; measured -0.005 deg at 50, margin 0.49 deg"
 
 - id: wedge-2d-beta-50-m2-theta20
   case: wedge
@@ -463,7 +463,7 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "M = 2, theta = 20 deg, beta_exact = 53.423 deg; measured +0.096 deg at 50, margin 0.40 deg"
+  reason: "M = 2, theta = 20 deg, beta_exact = 53.423 deg; measured +0.067 deg at 50, margin 0.43 deg"
 
 - id: wedge-2d-detached-50-m2-theta25
   case: wedge
@@ -484,8 +484,7 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  label: slow
-  reason: "FAILS, kept to show it: beta_exact 52.014 deg, measured +4.68 deg; from t = 1.2 the flow piles up where the ramp meets the exits (top exit subsonic, normal Mach 0.70) and blocks the region behind the shock"
+  reason: "beta_exact 52.014 deg through the subsonic top exit (normal Mach 0.70); measured +0.047 deg at 50, margin 0.45 deg (+4.68 deg with copies at the exits: their seam blocked it)"
 
 # The Mach 3 wind tunnel with a step (issue 6): the pressure in the step's lower corner at t = 4
 # against the Rayleigh pitot ratio p02/p1 = 12.061 (NACA 1135 eq. 100, M = 3, gamma = 1.4).

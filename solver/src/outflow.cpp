@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include <shockbench/solver/outflow.hpp>
 #include <shockbench/solver/parameter_check.hpp>
@@ -44,7 +46,10 @@ BoundaryFlux<Dim> OutflowBoundary<Dim>::remove(ParticleSet<Dim>& particles, std:
   keep_.resize(n_real);
   for (std::size_t i = 0; i < n_real; ++i) {
     keep_[i] = beyond(particles.x[i]) ? 0 : 1;
-    if (keep_[i] == 0) removed.add(particles.m[i], particles.v[i], particles.u[i]);
+    if (keep_[i] == 0) {
+      removed.add(particles.m[i], particles.v[i], particles.u[i]);
+      if (departs(particles, i)) depart(particles, i);
+    }
   }
   const std::size_t kept = n_real - removed.particles;
   if (removed.particles > 0) {
@@ -68,6 +73,7 @@ std::size_t OutflowBoundary<Dim>::make_ghosts(ParticleSet<Dim>& particles, std::
     throw std::invalid_argument("outflow ghosts: n_real exceeds the particle count");
   }
   const double L = layer(reach);
+  layer_ = L;
   for (int k = 0; k < Dim; ++k) {
     const double t = L * spec_.slope[k];  // rounded to whole rows, so a lattice continues
     shift_[k] = spec_.row_spacing > 0.0 ? spec_.row_spacing * std::round(t / spec_.row_spacing) : t;
@@ -81,19 +87,33 @@ std::size_t OutflowBoundary<Dim>::make_ghosts(ParticleSet<Dim>& particles, std::
     // parent: its copy would land among the layer's own.
     const double distance = sign_ * (exit_ - particles.x[i][axis]);
     if (!(distance >= 0.0 && distance < L)) continue;
+    if (departs(particles, i)) continue;
     if (accept && !accept(particles.x[i] + shift_)) continue;
     parent_.push_back(i);
   }
+  copies_ = parent_.size();
+  prune_departed(L, accept);
   offset_ = particles.size();
-  particles.resize(offset_ + parent_.size());
+  particles.resize(offset_ + copies_ + departed_.size());
+  const std::size_t first = offset_ + copies_;
+  std::apply(
+      [&](auto... member) {
+        ((std::copy((departed_.*member).begin(), (departed_.*member).end(),
+                    (particles.*member).begin() + static_cast<std::ptrdiff_t>(first))),
+         ...);
+      },
+      ParticleSet<Dim>::fields());
+  for (std::size_t g = 0; g < departed_.size(); ++g) {
+    particles.id[first + g] = outflow_ghost_id(departed_.id[g]);
+  }
   update(particles);
-  return parent_.size();
+  return copies_ + departed_.size();
 }
 
 template <int Dim>
 void OutflowBoundary<Dim>::update(ParticleSet<Dim>& particles) const {
   const std::size_t n = parent_.size();
-  if (particles.size() < offset_ + n) {
+  if (particles.size() < offset_ + n + departed_.size()) {
     throw std::logic_error("outflow update: the ghost block is no longer in the particle set");
   }
   particles.for_each_field([&](auto& field) {
@@ -104,6 +124,72 @@ void OutflowBoundary<Dim>::update(ParticleSet<Dim>& particles) const {
     particles.x[i] += shift_;
     particles.id[i] = outflow_ghost_id(particles.id[parent_[g]]);
   }
+  for (std::size_t g = 0; g < departed_.size(); ++g) {
+    particles.x[offset_ + n + g] = departed_position(g);
+  }
+}
+
+template <int Dim>
+bool OutflowBoundary<Dim>::removal_due(const ParticleSet<Dim>& particles,
+                                       std::size_t n_real) const {
+  for (std::size_t i = 0; i < n_real; ++i) {
+    if (!beyond(particles.x[i])) continue;
+    if (!departs(particles, i)) return true;
+    if (sign_ * (particles.x[i][spec_.axis] - exit_) > 0.5 * layer_) return true;
+  }
+  return false;
+}
+
+template <int Dim>
+void OutflowBoundary<Dim>::depart(const ParticleSet<Dim>& particles, std::size_t i) {
+  departed_.push_back_from(particles, i);
+  const std::size_t g = departed_.size() - 1;
+  const double p0 = departed_.p[g], rho0 = departed_.rho[g], cs0 = departed_.cs[g];
+  if (spec_.far_pressure && sign_ * departed_.v[g][spec_.axis] < cs0 && p0 > 0.0) {
+    // Subsonic through the face: the far field's pressure, on the particle's isentrope.
+    const double gamma = cs0 * cs0 * rho0 / p0;
+    const double p1 = spec_.far_pressure(departed_.x[g]);
+    require_parameter(p1 > 0.0 && std::isfinite(p1), "OutflowSpec.far_pressure", "finite and > 0",
+                      p1);
+    const double rho1 = rho0 * std::pow(p1 / p0, 1.0 / gamma);
+    departed_.p[g] = p1;
+    departed_.rho[g] = rho1;
+    departed_.u[g] = p1 / ((gamma - 1.0) * rho1);
+    departed_.cs[g] = std::sqrt(gamma * p1 / rho1);
+    // The same mass flux at the far density: the layer beyond the plane is as dense as the far
+    // field, which is what the margin's density sums (hence its pressures) see.
+    departed_.v[g][spec_.axis] *= rho0 / rho1;
+  }
+  // Positions are x_ref + v t: x_ref is all a restart needs (departed_state()).
+  departed_.x[g] -= time_ * departed_.v[g];
+}
+
+template <int Dim>
+void OutflowBoundary<Dim>::prune_departed(double L,
+                                          const std::function<bool(const Vec<Dim>&)>& accept) {
+  const std::size_t n = departed_.size();
+  departed_keep_.resize(n);
+  std::size_t kept = 0;
+  for (std::size_t g = 0; g < n; ++g) {
+    const Vec<Dim> x = departed_position(g);
+    const bool keep = sign_ * (x[spec_.axis] - exit_) < L && (!accept || accept(x));
+    departed_keep_[g] = keep ? 1 : 0;
+    kept += keep ? 1 : 0;
+  }
+  if (kept == n) return;
+  departed_.for_each_field([&](auto& field) {
+    std::size_t w = 0;
+    for (std::size_t g = 0; g < n; ++g) {
+      if (departed_keep_[g] != 0) field[w++] = field[g];
+    }
+  });
+  departed_.resize(kept);
+}
+
+template <int Dim>
+void OutflowBoundary<Dim>::restore_departed(ParticleSet<Dim> departed) {
+  departed.check_consistent();
+  departed_ = std::move(departed);
 }
 
 template class OutflowBoundary<1>;

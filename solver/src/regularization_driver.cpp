@@ -2,6 +2,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <shockbench/solver/cell_list.hpp>
 #include <shockbench/solver/lattice_sampling.hpp>
@@ -176,6 +177,29 @@ void Regularizer<Dim>::note(const RegularizationReport<Dim>& report) {
 template struct RegularizationPlan<1>;
 template struct RegularizationPlan<2>;
 template struct RegularizationPlan<3>;
+template <int Dim>
+RegularizerState<Dim> Regularizer<Dim>::state() const {
+  return RegularizerState<Dim>{grid_, record_, have_record_, steps_since_, next_id_};
+}
+
+template <int Dim>
+void Regularizer<Dim>::restore(RegularizerState<Dim> state) {
+  if (state.grid.cells != grid_.cells || state.grid.lo != grid_.lo || state.grid.hi != grid_.hi
+      || state.grid.level.size() != grid_.level.size()) {
+    throw std::invalid_argument(
+        "regularizer restore: the level grid does not match this plan's box and hierarchy");
+  }
+  if (state.record.x.size() != state.record.spacing.size() || state.steps_since < 0
+      || state.next_id < 0) {
+    throw std::invalid_argument("regularizer restore: inconsistent lattice record or counters");
+  }
+  grid_ = std::move(state.grid);
+  record_ = std::move(state.record);
+  have_record_ = state.have_record;
+  steps_since_ = state.steps_since;
+  next_id_ = state.next_id;
+}
+
 template class Regularizer<1>;
 template class Regularizer<2>;
 template class Regularizer<3>;

@@ -89,6 +89,26 @@ void Simulation<Dim>::open_blocks(double time, std::int64_t rows_joined) {
 }
 
 template <int Dim>
+std::vector<ParticleSet<Dim>> Simulation<Dim>::departed() const {
+  std::vector<ParticleSet<Dim>> out;
+  for (const auto& o : outflows_) out.push_back(o.departed_state());
+  return out;
+}
+
+template <int Dim>
+void Simulation<Dim>::restore_departed(std::vector<ParticleSet<Dim>> departed) {
+  if (departed.size() != outflows_.size()) {
+    throw std::invalid_argument("restore_departed: " + std::to_string(departed.size())
+                                + " sets for " + std::to_string(outflows_.size()) + " outflows");
+  }
+  for (std::size_t k = 0; k < departed.size(); ++k) {
+    outflows_[k].restore_departed(std::move(departed[k]));
+  }
+  force_rebuild_ = true;
+  sort_due_ = true;
+}
+
+template <int Dim>
 bool Simulation<Dim>::blocks_in_place() const {
   return box_offset_ >= n_real_ && particles_.size() == box_offset_ + ghosts_.size();
 }
@@ -108,15 +128,19 @@ void Simulation<Dim>::make_boundary_blocks(StepReport& report) {
         report.ghosts += polygon_ghosts_.make(particles_, particles_.size(), spec_.bodies, reach);
       }
     }
-    std::function<bool(const Vec<Dim>&)> outside_bodies;
-    if constexpr (Dim == 2) {
-      // A wall crossing the exit at an angle (the wedge's ramp) would get shifted copies inside.
-      if (!spec_.bodies.empty()) {
-        outside_bodies = [this](const Vec<2>& x) { return !inside_any(spec_.bodies, x); };
+    // A wall crossing the exit at an angle (the wedge's ramp) would get shifted copies inside
+    // its body, and a departed particle moving on at its velocity can drift into a body or
+    // through a box wall: those are dropped.
+    std::function<bool(const Vec<Dim>&)> in_the_fluid = [this](const Vec<Dim>& x) {
+      if (spec_.walls.beyond_a_wall(x)) return false;
+      if constexpr (Dim == 2) {
+        if (inside_any(spec_.bodies, x)) return false;
       }
-    }
+      return true;
+    };
     for (auto& o : outflows_) {
-      report.ghosts += o.make_ghosts(particles_, n_real_, reach, outside_bodies);
+      o.set_time(eval_time_);
+      report.ghosts += o.make_ghosts(particles_, n_real_, reach, in_the_fluid);
     }
   }
   box_offset_ = particles_.size();
@@ -135,7 +159,10 @@ void Simulation<Dim>::update_boundary_blocks() {
     if constexpr (Dim == 2) {
       if (!spec_.bodies.empty()) polygon_ghosts_.update(particles_);
     }
-    for (const auto& o : outflows_) o.update(particles_);
+    for (auto& o : outflows_) {
+      o.set_time(eval_time_);
+      o.update(particles_);
+    }
   }
   if (ghosts_.size() > 0) ghosts_.update(particles_, box_offset_);
 }
@@ -145,15 +172,19 @@ void Simulation<Dim>::rebuild(StepReport& report) {
   const Box<Dim>& box = spec_.walls.box;
   particles_.resize(n_real_);  // drop the ghosts; they are made anew below
   wrap_periodic(particles_, n_real_, box);
-  // Sort the real particles by cell (locality), so that ghosts, made in parent order, follow.
-  cells_.build(particles_, box);
-  // The integrator's scratch (values of this step, per particle) must follow the sort.
-  const auto order = cells_.sort_order();
-  for (auto* scratch : {&x0_, &v0_}) {
-    if (scratch->size() == n_real_) permute_like(*scratch, order);
+  if (sort_due_ || state_.step - last_sort_step_ >= kSortInterval) {
+    // Sort the real particles by cell (locality), so that ghosts, made in parent order, follow.
+    cells_.build(particles_, box);
+    // The integrator's scratch (values of this step, per particle) must follow the sort.
+    const auto order = cells_.sort_order();
+    for (auto* scratch : {&x0_, &v0_}) {
+      if (scratch->size() == n_real_) permute_like(*scratch, order);
+    }
+    if (u0_.size() == n_real_) permute_like(u0_, order);
+    cells_.sort_by_cell(particles_);
+    sort_due_ = false;
+    last_sort_step_ = state_.step;
   }
-  if (u0_.size() == n_real_) permute_like(u0_, order);
-  cells_.sort_by_cell(particles_);
   make_boundary_blocks(report);
   cells_.build(particles_, box);
   cells_.neighbours(list_);
@@ -172,12 +203,13 @@ void Simulation<Dim>::transfer(StepReport& report) {
     buffer_->set_time(state_.time);
     due = buffer_->row_ready();
   }
-  for (const auto& o : outflows_) {
-    for (std::size_t i = 0; i < n_real_ && !due; ++i) due = o.is_beyond(particles_.x[i]);
-  }
+  // Outflows remove only when they must (OutflowBoundary::removal_due): a departing particle
+  // past the plane is already where its departed ghost would be.
+  for (const auto& o : outflows_) due = due || o.removal_due(particles_, n_real_);
   if (!due) return;
   BoundaryFlux<Dim> in, out;
   for (auto& o : outflows_) {
+    o.set_time(state_.time);
     const BoundaryFlux<Dim> f = o.remove(particles_, n_real_);
     n_real_ -= f.particles;
     out.particles += f.particles;
@@ -427,6 +459,7 @@ ConservationErrors<Dim> Simulation<Dim>::remap(ParticleSet<Dim> particles) {
   v0_.clear();
   u0_.clear();
   force_rebuild_ = true;
+  sort_due_ = true;
   const ConservedTotals<Dim> after = totals();
   const ConservationErrors<Dim> change = conservation_errors(before, after);
   // The integrator's reference moves by the remap's change, so that worst_ measures the

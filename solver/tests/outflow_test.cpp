@@ -157,6 +157,126 @@ TEST(OutflowBoundary, MirrorLayerWouldFailWhereTheShiftedLayerIsExact) {
   RecordProperty("mirror_layer_density_excess", std::to_string(rho_mirrored / rho_interior - 1));
 }
 
+// A stream whose rows are closer than the exit's row spacing (a post-shock region: compressed
+// by 1/0.7 along the flow). The copies, shifted by L = 3 rows of the initial lattice, land at a
+// fixed offset from the stream's own rows, since L is no multiple of the compressed period: the
+// margin particles at the plane see a permanent seam, and their density is off by percents.
+// That seam is what piled the wedge's flow up at a subsonic exit (theta = 30 deg). Departed
+// particles are the stream itself moving on: no seam, the interior density to round-off.
+TEST(OutflowBoundary, DepartedParticlesContinueACompressedStreamWhereCopiesLeaveASeam) {
+  const double spacing = 1.0 / 20, squeeze = 0.7, rho = 1.4, V = 2.0;
+  const double h = CubicSpline::default_eta * spacing;
+  const double reach = CubicSpline::support * h;
+  const double margin = 3 * spacing;
+  const double exit = 1.0 + margin;
+  // The stream: a lattice from x = -2 to the plane, x squeezed by 0.7 (rows 0.035 apart).
+  const auto lattice =
+      make_lattice<2>(LatticeType::cubic, Vec<2>(0, 0), Vec<2>(3.0 / squeeze, 0.5), spacing);
+  auto stream = lattice_particles(lattice, rho / squeeze, h, Vec<2>(V, 0));
+  for (std::size_t i = 0; i < stream.size(); ++i) stream.x[i][0] = squeeze * stream.x[i][0] - 2.0;
+  stream.m.assign(stream.size(), rho * squeeze * lattice.geometry.cell_volume);
+  for (auto& c : stream.cs) c = 1.0;
+  // Its interior density: the same squeezed lattice in a periodic box.
+  ParticleSet<2> cell = stream;
+  const Box<2> period{Vec<2>(-2.0, 0), Vec<2>(1.0, 0.5), {true, true}};
+  const double rho_interior = summation_density(cell, period, 1)[0];
+
+  const Box<2> channel{Vec<2>(-10, 0), Vec<2>(10, 0.5), {false, true}};
+  double worst[2] = {0.0, 0.0};
+  for (int departures = 0; departures < 2; ++departures) {
+    OutflowSpec<2> spec{0, 1, 1.0, margin, spacing};
+    spec.departure_mach = departures ? 0.1 : -1.0;
+    OutflowBoundary<2> outflow(spec);
+    auto p = stream;
+    std::size_t n_real = p.size();
+    const double dt = 0.0037;  // incommensurate with the rows: every phase is visited
+    double t = 0.0;
+    for (int step = 1; step <= 120; ++step) {
+      for (std::size_t i = 0; i < n_real; ++i) p.x[i] += dt * p.v[i];
+      t += dt;
+      outflow.set_time(t);
+      n_real -= outflow.remove(p, n_real).particles;
+      outflow.make_ghosts(p, n_real, reach);
+      // After the departed layer has filled (L / V = 0.075), over the last 0.3 of the domain.
+      if (step < 40 || step % 10 != 0) continue;
+      const auto density = summation_density(p, channel, n_real);
+      for (std::size_t i = 0; i < n_real; ++i) {
+        if (p.x[i][0] < 0.7) continue;
+        worst[departures] = std::max(worst[departures], std::abs(density[i] / rho_interior - 1));
+      }
+      if (departures) {
+        ASSERT_GT(outflow.departed(), 0u);
+      }
+    }
+    ASSERT_LT(std::abs(p.x[0][0] - (-2.0 + V * t)), exit);  // the stream's tail is still in
+  }
+  std::printf("worst |rho / rho_interior - 1| at the exit: copies %.3g, departed %.3g\n", worst[0],
+              worst[1]);
+  RecordProperty("copies_seam_density_error", std::to_string(worst[0]));
+  RecordProperty("departed_density_error", std::to_string(worst[1]));
+  EXPECT_GT(worst[0], 0.01) << "the copies' seam";
+  EXPECT_TRUE(close_abs(worst[1], 0.0, 1e-10, "departed: the stream continues"));
+}
+
+// A departure slower than sound through the face takes the far field's pressure on its own
+// isentrope (p rho^-gamma kept), at the same mass flux (v_n rho kept); a supersonic departure
+// keeps every field. Both move on along their (new) velocity, x(t) = x_departure + v (t - t_d).
+TEST(OutflowBoundary, SubsonicDepartureTakesTheFarPressureOnItsIsentrope) {
+  const double gamma = 1.4, rho0 = 2.0, p0 = 3.0, p_far = 4.5;
+  const double cs0 = std::sqrt(gamma * p0 / rho0);
+  OutflowSpec<2> spec{1, 1, 1.0, 0.0, 0.0};
+  spec.departure_mach = 0.1;
+  spec.far_pressure = [&](const Vec<2>& x) { return x[0] < 0.5 ? p_far : 100.0; };
+  OutflowBoundary<2> outflow(spec);
+  ParticleSet<2> p;
+  p.resize(3);
+  const double vn[3] = {0.5 * cs0, 2.0 * cs0, 0.5 * cs0};
+  for (std::size_t i = 0; i < 3; ++i) {
+    p.x[i] = Vec<2>(0.1 + 0.2 * double(i), 1.0 + 1e-3);  // beyond the plane (y = 1)
+    p.v[i] = Vec<2>(0.3, vn[i]);
+    p.m[i] = 0.01;
+    p.rho[i] = rho0;
+    p.p[i] = p0;
+    p.u[i] = p0 / ((gamma - 1) * rho0);
+    p.cs[i] = cs0;
+    p.h[i] = 0.05;
+    p.id[i] = static_cast<std::int64_t>(i);
+  }
+  const double t0 = 0.25, t1 = 0.26;
+  outflow.set_time(t0);
+  ASSERT_EQ(outflow.remove(p, 3).particles, 3u);
+  outflow.set_time(t1);
+  ASSERT_EQ(outflow.make_ghosts(p, 0, 0.2), 3u);
+  ASSERT_EQ(p.size(), 3u);
+  const double rho1 = rho0 * std::pow(p_far / p0, 1 / gamma);
+  // Subsonic, at x = 0.1: the far pressure.
+  EXPECT_TRUE(close_rel(p.p[0], p_far, 1e-15, "p"));
+  EXPECT_TRUE(close_rel(p.rho[0], rho1, 1e-14, "rho on the isentrope"));
+  EXPECT_TRUE(close_rel(p.p[0] / std::pow(p.rho[0], gamma), p0 / std::pow(rho0, gamma), 1e-14,
+                        "entropy function"));
+  EXPECT_TRUE(close_rel(p.u[0], p_far / ((gamma - 1) * rho1), 1e-14, "u"));
+  EXPECT_TRUE(close_rel(p.cs[0], std::sqrt(gamma * p_far / rho1), 1e-14, "cs"));
+  EXPECT_TRUE(close_rel(p.rho[0] * p.v[0][1], rho0 * vn[0], 1e-14, "mass flux"));
+  EXPECT_EQ(p.v[0][0], 0.3);
+  EXPECT_TRUE(close_abs((p.x[0] - Vec<2>(0.1, 1.001) - (t1 - t0) * p.v[0]).norm(), 0.0, 1e-15,
+                        "x at the clock"));
+  EXPECT_EQ(p.id[0], outflow_ghost_id(0));
+  // Supersonic: unchanged.
+  EXPECT_EQ(p.p[1], p0);
+  EXPECT_EQ(p.rho[1], rho0);
+  EXPECT_EQ(p.v[1][1], vn[1]);
+  // Subsonic at x = 0.5: the far field's other value there.
+  EXPECT_TRUE(close_rel(p.p[2], 100.0, 1e-15, "p at x = 0.5"));
+  // A far pressure that is not positive throws, naming the field.
+  OutflowSpec<2> bad = spec;
+  bad.far_pressure = [](const Vec<2>&) { return -1.0; };
+  OutflowBoundary<2> broken(bad);
+  ParticleSet<2> q = p;
+  q.id[0] = 7;
+  q.resize(1);
+  EXPECT_THROW(broken.remove(q, 1), std::invalid_argument);
+}
+
 // Scattered particles: exactly those beyond the plane go, the rest keep their order and every
 // field, the totals are the sums over the removed ones, and the storage is not reallocated.
 TEST(OutflowBoundary, RemovesExactlyTheParticlesBeyondWithTheirTotals) {

@@ -129,6 +129,66 @@ TEST(RegularizationRun, RemapDriftIsBookedApartFromTheIntegrator) {
   EXPECT_TRUE(close_abs(sim.worst_errors().mass, 0.0, 1e-13, "integrator mass error after it"));
 }
 
+// A restart between two regularizations (the reals and RunState, as a snapshot keeps them, plus
+// the Regularizer's state) repeats the uninterrupted run bit for bit: every 4 steps by count, by
+// displacement in between, with dynamic refinement (2 levels). Without the state the restarted
+// run regularizes at other steps and parts from it.
+TEST(RegularizationRun, RestartWithTheRegularizerStateRepeatsTheRunBitForBit) {
+  const auto domain = test::uniform_domain<2>(FaceKind::periodic);
+  const LevelHierarchy levels{.h0 = 1.5 / 16.0, .eta = 1.5, .max_level = 1};
+  auto plan = plan_of<2>(levels, 4);
+  plan.trigger.max_displacement = 0.05;
+  plan.refine = true;
+  plan.criterion.field = RefinementField::density;
+  plan.criterion.r_up = 0.05;
+  plan.criterion.r_down = 0.01;
+  const Scheme scheme = stepwise_scheme(1.5);
+  for (const bool with_state : {true, false}) {
+    Simulation<2> a(disordered_two_level(domain, levels, 5), domain, scheme);
+    Regularizer<2> ra(plan, domain);
+    for (int k = 0; k < 6; ++k) {
+      a.step(1.0);
+      ra.after_step(a);
+    }
+    a.sync_point();
+    ParticleSet<2> saved = a.particles();
+    saved.resize(a.n_real());
+    Simulation<2> b(saved, domain, scheme, {}, a.state(), a.initial_totals());
+    Regularizer<2> rb(plan, domain);
+    if (with_state) rb.restore(ra.state());
+    std::size_t differing = 0;
+    for (int k = 0; k < 9; ++k) {
+      a.step(1.0);
+      b.step(1.0);
+      ra.after_step(a);
+      rb.after_step(b);
+    }
+    ASSERT_GE(ra.summary().count, 2u);
+    if (a.n_real() != b.n_real()) {
+      differing = a.n_real();
+    } else {
+      for (std::size_t i = 0; i < a.n_real(); ++i) {
+        differing += a.particles().x[i] != b.particles().x[i]
+                     || a.particles().v[i] != b.particles().v[i]
+                     || a.particles().u[i] != b.particles().u[i]
+                     || a.particles().id[i] != b.particles().id[i];
+      }
+    }
+    std::printf("[restart] %s the regularizer state: %zu of %zu particles differ\n",
+                with_state ? "with" : "without", differing, a.n_real());
+    if (with_state) {
+      EXPECT_EQ(differing, 0u);
+    } else {
+      EXPECT_GT(differing, 0u) << "the test could not tell a restart without the state apart";
+    }
+  }
+  // A state from another hierarchy is refused.
+  Regularizer<2> other(plan_of<2>(LevelHierarchy{.h0 = 1.5 / 8.0, .eta = 1.5, .max_level = 0}, 4),
+                       domain);
+  Regularizer<2> mine(plan, domain);
+  EXPECT_THROW(mine.restore(other.state()), std::invalid_argument);
+}
+
 // Key of a lattice position (sub-cell index at the finest spacing).
 std::pair<long, long> key_of(const Vec<2>& x, double fine) {
   return {std::lround(x[0] / fine - 0.5), std::lround(x[1] / fine - 0.5)};

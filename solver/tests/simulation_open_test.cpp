@@ -194,6 +194,42 @@ TEST(SimulationOpen, ChannelRestartsBitForBit) {
   EXPECT_EQ(a.state().boundary_work, b.state().boundary_work);
 }
 
+// With departures at the exit (outflow.hpp), the departed layer is state outside the particle
+// set: passed back with restore_departed, the restarted run is again the same bit for bit, and
+// in the measured domain the stream stays the inflow state as with copies.
+TEST(SimulationOpen, ChannelWithDeparturesRestartsBitForBit) {
+  const SimulationOptions options;
+  Channel c = mach3_channel(options);
+  c.spec.outflows[0].departure_mach = 0.1;
+  Simulation<2> a(c.particles, c.spec, standard_scheme(), options);
+  a.run_until(0.1);
+  a.sync_point();
+  ParticleSet<2> saved = a.particles();
+  saved.resize(a.n_real());
+  const auto departed = a.departed();
+  ASSERT_EQ(departed.size(), 1u);
+  ASSERT_GT(departed[0].size(), 0u);
+  Simulation<2> b(saved, c.spec, standard_scheme(), options, a.state(), a.initial_totals());
+  b.restore_departed(departed);
+  EXPECT_THROW(b.restore_departed({}), std::invalid_argument);
+  a.run_until(0.2);
+  b.run_until(0.2);
+  ASSERT_EQ(a.n_real(), b.n_real());
+  double dv = 0.0;
+  const InflowState state;
+  for (std::size_t i = 0; i < a.n_real(); ++i) {
+    ASSERT_EQ(a.particles().id[i], b.particles().id[i]) << i;
+    ASSERT_EQ(a.particles().x[i], b.particles().x[i]) << i;
+    ASSERT_EQ(a.particles().v[i], b.particles().v[i]) << i;
+    ASSERT_EQ(a.particles().u[i], b.particles().u[i]) << i;
+    if (a.particles().x[i][0] <= 1.0) {
+      dv = std::max(dv, (a.particles().v[i] - Vec<2>(state.speed, 0)).norm() / state.speed);
+    }
+  }
+  EXPECT_TRUE(testing::close_abs(dv, 0.0, 2e-3, "max |v - V| / V in the measured domain"));
+  EXPECT_TRUE(testing::close_abs(a.worst_errors().mass, 0.0, 1e-13, "mass balance"));
+}
+
 // Mach 3 through a channel: inflow buffer on the left, outflow on the right, periodic in y. The
 // state stays the inflow state, the particle count stays within one lattice row of the initial
 // count, and the balances close with the boundary fluxes, for both integrators.

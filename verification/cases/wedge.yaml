@@ -16,6 +16,8 @@ Case:
   length: 2.0            # measured domain [0, length] x [0, height]
   height: 1.0
   margin_rows: 5         # outflow margin beyond the exit faces, in lattice rows
+  departure_mach: 0.1    # exits: particles leaving faster than 0.1 c move on as ghosts (outflow.hpp); < 0: copies only
+  exit_pressure: free    # free, or exact: subsonic departures take the exact solution's pressure (the far field)
 Resolution:
   default: 50            # particles per unit length (lattice spacing 1 / resolution)
   ladder_2d: [50, 100, 200]

@@ -15,6 +15,7 @@ Case:
   length: 3.0
   height: 1.0
   margin_rows: 5
+  departure_mach: 0.1    # exits: particles leaving faster than 0.1 c move on as ghosts (outflow.hpp); < 0: copies only
   corner_fix: false      # Woodward & Colella's entropy fix at the step's top corner (corner_fix.hpp)
   corner_fix_mode: density
   corner_fix_radius: 1.5 # in smoothing lengths

@@ -113,9 +113,23 @@ FlowSetup flow_setup(ParameterSet& p, const sv::Scheme& scheme,
   in.depth = support * (1.0 + options.skin) * 1.25 * g.h0 + 2.0 * g.spacing;
   in.first_id = static_cast<std::int64_t>(particles.size());
   b.inflow = in;
-  b.outflows.push_back(sv::OutflowSpec<2>{0, 1, g.length, g.margin, g.spacing});
+  // Particles that leave faster than departure_mach times their sound speed continue beyond
+  // the exit as departed ghosts (outflow.hpp); the slower ones (flow along the face) get copies.
+  g.departure_mach =
+      p.number("Case", "departure_mach", Range::closed(-1.0, 10.0), g.departure_mach);
+  auto exit = [&](int axis, double face) {
+    sv::OutflowSpec<2> o;
+    o.axis = axis;
+    o.side = 1;
+    o.face = face;
+    o.margin = g.margin;
+    o.row_spacing = g.spacing;
+    o.departure_mach = g.departure_mach;
+    return o;
+  };
+  b.outflows.push_back(exit(0, g.length));
   if (wedge) {
-    b.outflows.push_back(sv::OutflowSpec<2>{1, 1, g.height, g.margin, g.spacing});
+    b.outflows.push_back(exit(1, g.height));
     // Where the ramp crosses the top exit inside the domain (theta > 30.7 deg for the defaults)
     // the top layer's copies move along the ramp, so that the fluid along it continues beyond
     // the exit plane (outflow.hpp, slope). Where it crosses the right exit no slope is needed:
@@ -123,6 +137,19 @@ FlowSetup flow_setup(ParameterSet& p, const sv::Scheme& scheme,
     const double t = std::tan(g.theta_deg * std::numbers::pi / 180.0);
     const double x_top = g.x_ramp + (g.height + g.margin) / t;  // the ramp at the top plane
     if (x_top < g.length + g.margin) b.outflows[1].slope[0] = 1.0 / t;
+    // exit_pressure: exact gives a subsonic departure the pressure of the exact solution where
+    // it leaves (p1 ahead of the exact shock line, p2 behind it): the far field of the
+    // unbounded problem. Past theta_max there is none, and the exits stay free.
+    g.exit_pressure_exact = p.choice("Case", "exit_pressure", {"free", "exact"}, "free") == "exact";
+    const reference::ObliqueShock os(g.mach, g.gamma);
+    const double theta = g.theta_deg * std::numbers::pi / 180.0;
+    if (g.exit_pressure_exact && theta < os.theta_max()) {
+      const double tb = std::tan(os.beta_from_theta(theta)), x0 = g.x_ramp, p1 = g.p1;
+      const double p2 = g.p1 * os.state_from_theta(theta).p2_p1;
+      for (auto& o : b.outflows) {
+        o.far_pressure = [=](const sv::Vec<2>& x) { return x[1] < (x[0] - x0) * tb ? p2 : p1; };
+      }
+    }
   }
   b.bodies = g.bodies;
   if (!wedge) {

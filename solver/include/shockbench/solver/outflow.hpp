@@ -1,7 +1,8 @@
 #pragma once
-// Supersonic outflow through one face of the box (METHOD.md sec. 5): particles leave through the
-// face, are deleted a margin beyond it, and a zero-gradient ghost layer beyond the deletion plane
-// completes the kernel sums of the particles still there.
+// Outflow through one face of the box (METHOD.md sec. 5): particles leave through the face, are
+// deleted a margin beyond it, and a zero-gradient ghost layer beyond the deletion plane (shifted
+// copies, and with departures the departed particles themselves) completes the kernel sums of
+// the particles still there.
 //
 // Geometry along the outflow axis (upper face, flow along +axis; mirrored for a lower face):
 //   x_out                the outflow face (the end of the measured domain)
@@ -22,6 +23,24 @@
 // state that varies along the axis is repeated with period L beyond x_exit, a jump of L dq/dx at
 // the plane, felt by margin particles only. Layer thickness: L = the smallest multiple of
 // spec.row_spacing that is >= the reach given to make_ghosts (row_spacing 0: L = reach).
+//
+// Departures (spec.departure_mach >= 0). The shifted copies continue a distribution exactly
+// only when L is a multiple of its row period along the axis. Behind a shock the rows are closer
+// (or oblique), the copies' rows then sit at the fixed offset L mod period from the stream's own,
+// and the particles at the plane see a permanent seam: 28% off in density for a stream squeezed
+// to 0.7 of the lattice spacing (outflow_test). Through a supersonic exit that only disturbs the
+// margin; through one whose normal speed is subsonic (the wedge's top exit: normal Mach 0.70 at
+// theta = 30 deg) it propagates upstream, and there it piled the flow up until the shock stood
+// 4.7 deg too steep. A departing particle, one that crosses the deletion plane at a normal speed
+// of at least departure_mach times its sound speed, therefore stays as a ghost: it moves on along
+// x(t) = x_d + v (t - t_d) with every other field frozen, until it is L beyond the plane (or
+// enters a body or crosses a box wall: the driver's accept). The layer beyond the plane is then
+// the stream itself, with no seam whatever its spacing (to round-off, outflow_test). Only the
+// parents slower than that (flow along the face, a region at rest) get copies, and where the
+// stream departs they get none. A subsonic departure can take the pressure of a given far field
+// (spec.far_pressure): the one characteristic that enters through a subsonic exit carries it.
+// The departed are state outside the particle set: a bit-for-bit restart passes them back
+// (departed_state, restore_departed).
 //
 // Initial particles should fill the margin too, up to the deletion plane, with the margin a whole
 // number of rows: a lattice that stops short of the plane leaves a gap between its last row and
@@ -65,6 +84,16 @@ struct OutflowSpec {
   // the slope of the wall the copies continue the fluid along it, and along the streamlines
   // beside it.
   Vec<Dim> slope = Vec<Dim>::Zero();
+  // Departed particles: a real particle that crosses the deletion plane with a normal speed of
+  // at least departure_mach times its sound speed stays as a ghost, moving on at its velocity
+  // with its state frozen, until it is a layer L beyond the plane; only the slower parents get
+  // translated copies. < 0: off (copies only).
+  double departure_mach = -1.0;
+  // Pressure of the far field beyond the exit, at a position (empty: none). A departed particle
+  // whose normal speed is subsonic takes it (density and energy along its own isentrope): the
+  // one characteristic that enters through a subsonic exit brings the far field's pressure.
+  // Supersonic departures keep their state (nothing enters).
+  std::function<double(const Vec<Dim>&)> far_pressure{};
 };
 
 // Negative, unique per parent id >= 0, and never equal to a wall_ghost_id (pattern 0 is never a
@@ -104,12 +133,37 @@ class OutflowBoundary {
   double exit_plane() const { return exit_; }  // x_exit
   // True if x lies beyond the deletion plane (remove() would delete a real particle there).
   bool is_beyond(const Vec<Dim>& x) const { return beyond(x); }
-  std::size_t size() const { return parent_.size(); }
+  // True if remove() should run now: a real particle beyond the plane that will not depart
+  // (it would sit among the copies), or a departing one more than half the last layer L beyond
+  // it. Until then a departing particle past the plane is where its departed ghost would be,
+  // moving the same way, and can wait: removals (which reorder the reals and force a rebuild of
+  // the lists) then come every L / (2 v_n), not at every step.
+  bool removal_due(const ParticleSet<Dim>& particles, std::size_t n_real) const;
+  std::size_t size() const { return parent_.size() + departed_.size(); }
   std::size_t offset() const { return offset_; }  // index of the first ghost
   std::span<const std::size_t> parents() const { return parent_; }
   const OutflowSpec<Dim>& spec() const { return spec_; }
+  // The clock of the departed particles' positions. Set it to the evaluation time before
+  // make_ghosts and update, and to the step's time before remove.
+  void set_time(double t) { time_ = t; }
+  std::size_t departed() const { return departed_.size(); }
+  // The departed particles as a restart needs them: every field at departure, with x holding
+  // x_ref, the position at t = 0 of the straight path x_ref + v t (in the ghost block, x is that
+  // path at the clock). restore_departed puts them back (a restarted run is then bit for bit).
+  const ParticleSet<Dim>& departed_state() const { return departed_; }
+  void restore_departed(ParticleSet<Dim> departed);
 
  private:
+  bool departs(const ParticleSet<Dim>& p, std::size_t i) const {
+    return spec_.departure_mach >= 0.0
+           && sign_ * p.v[i][spec_.axis] >= spec_.departure_mach * p.cs[i];
+  }
+  Vec<Dim> departed_position(std::size_t g) const {
+    return departed_.x[g] + time_ * departed_.v[g];
+  }
+  void depart(const ParticleSet<Dim>& particles, std::size_t i);
+  // Drops the departed that are a layer L beyond the plane, or where accept rejects them.
+  void prune_departed(double L, const std::function<bool(const Vec<Dim>&)>& accept);
   bool beyond(const Vec<Dim>& x) const { return sign_ * (x[spec_.axis] - exit_) > 0.0; }
 
   OutflowSpec<Dim> spec_;
@@ -121,6 +175,11 @@ class OutflowBoundary {
   std::size_t offset_ = 0;
   std::vector<std::size_t> parent_;
   std::vector<std::uint8_t> keep_;  // scratch of remove(), grows only
+  double time_ = 0.0;
+  ParticleSet<Dim> departed_;                // state at departure, x = x_ref
+  std::vector<std::uint8_t> departed_keep_;  // scratch of prune_departed, grows only
+  std::size_t copies_ = 0;                   // the block: copies_ copies, then the departed
+  double layer_ = 0.0;                       // L of the last make_ghosts
 };
 
 }  // namespace shockbench::solver

@@ -9,10 +9,11 @@
 //   reg.start(sim);                        (plan.start: the initial state onto the lattice)
 //   loop: sim.step(t);  reg.after_step(sim);
 //
-// State kept here (not in RunState; a restart from a snapshot restarts the trigger count and the
-// lattice record, so restarted RSPH runs do not repeat the uninterrupted run bit for bit): the
-// level grid, steps since the last regularization, the lattice positions (displacement trigger)
-// and the next free particle id.
+// State kept here, not in RunState (RegularizerState): the level grid, steps since the last
+// regularization, the lattice positions (displacement trigger) and the next free particle id. A
+// restart that passes state() of the interrupted run back to restore() repeats the uninterrupted
+// run bit for bit (regularization_run_test); one that does not restarts the trigger count and the
+// lattice record.
 //
 // Measures: the displacement trigger reads only the particle positions; the unity-error trigger
 // and dynamic refinement need neighbour lists, built here over the simulation's particles
@@ -67,6 +68,16 @@ struct RegularizationSummary {
   double last_unity_error = 0.0;
 };
 
+// Everything a Regularizer's decisions and transfers depend on (the summary is bookkeeping).
+template <int Dim>
+struct RegularizerState {
+  LevelGrid<Dim> grid;
+  LatticeRecord<Dim> record;
+  bool have_record = false;
+  long steps_since = 0;
+  std::int64_t next_id = 0;
+};
+
 template <int Dim>
 class Regularizer {
  public:
@@ -88,6 +99,11 @@ class Regularizer {
   const RegularizationPlan<Dim>& plan() const { return plan_; }
   const RegularizationSummary<Dim>& summary() const { return summary_; }
   const RegularizationReport<Dim>& last_report() const { return last_; }
+
+  // For restarts (header comment). restore() throws std::invalid_argument if the state's level
+  // grid does not have the plan's shape (another box or hierarchy) or its record is inconsistent.
+  RegularizerState<Dim> state() const;
+  void restore(RegularizerState<Dim> state);
 
  private:
   void note(const RegularizationReport<Dim>& report);

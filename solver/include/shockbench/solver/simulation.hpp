@@ -110,7 +110,10 @@ class Simulation {
   // Steps until time() == t_end exactly, calling observer after every step.
   void run_until(double t_end, const std::function<void(const StepReport&)>& observer = {});
   // Marks an output time: the next step rebuilds the neighbour lists (see header comment).
-  void sync_point() { force_rebuild_ = true; }
+  void sync_point() {
+    force_rebuild_ = true;
+    sort_due_ = true;
+  }
   // Replaces the real particles between two steps (a regularization, regularize.hpp): drops the
   // ghosts and the lists, re-evaluates densities and forces of the new set (d(div v)/dt = 0, as
   // at a start) and keeps RunState. The totals' change (new minus old) is the remap's own drift:
@@ -145,6 +148,13 @@ class Simulation {
   const Vec<Dim>& boundary_impulse() const { return impulse_; }
   double mean_neighbours() const;
   std::size_t neighbour_rebuilds() const { return rebuilds_; }
+  // The outflows' departed particles (outflow.hpp, departed_state), one set per outflow in the
+  // spec's order. A restart that should repeat the run bit for bit passes them back to
+  // restore_departed before its first step (throws std::invalid_argument if the count of sets
+  // differs from the outflows'). A restart without them refills the departed layer within
+  // L / v_n of the exits and differs from the uninterrupted run there.
+  std::vector<ParticleSet<Dim>> departed() const;
+  void restore_departed(std::vector<ParticleSet<Dim>> departed);
 
  private:
   void evaluate(double dt_since_previous, StepReport& report);
@@ -184,6 +194,12 @@ class Simulation {
   std::vector<Vec<Dim>> x_at_build_;
   std::vector<double> h_at_build_, reach_;
   bool force_rebuild_ = true;
+  // Sorting by cell keeps the loops' memory access local; particles move a fraction of h per
+  // step, so a sort every kSortInterval steps keeps nearly all of that. The schedule depends
+  // only on steps since a start or a sync point, both of which sort: restarts stay bit for bit.
+  static constexpr std::int64_t kSortInterval = 8;
+  bool sort_due_ = true;
+  std::int64_t last_sort_step_ = 0;
   std::size_t rebuilds_ = 0;
   DensityWorkspace<Dim> density_work_;
   ForceWorkspace<Dim> force_work_;

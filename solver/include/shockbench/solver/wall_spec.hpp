@@ -25,6 +25,14 @@ struct WallSpec {
 
   bool is_wall(int axis, int side) const { return faces[axis][side] == FaceKind::wall; }
   bool has_walls() const;
+  // True if x lies beyond one of the wall faces (a particle there must be reflected first).
+  bool beyond_a_wall(const Vec<Dim>& x) const {
+    for (int k = 0; k < Dim; ++k) {
+      if (is_wall(k, 0) && x[k] < box.lo[k]) return true;
+      if (is_wall(k, 1) && x[k] > box.hi[k]) return true;
+    }
+    return false;
+  }
 
   // Throws std::invalid_argument if lo >= hi on an axis, if exactly one face of an axis is
   // periodic, or if box.periodic disagrees with the faces.

@@ -39,6 +39,10 @@ struct FlowGeometry {
   double spacing = 0.02;              // lattice spacing 1 / resolution
   double h0 = 0.024;                  // initial smoothing length
   double margin = 0.1;                // outflow margin beyond each exit face
+  // Exits (outflow.hpp): departures at normal Mach >= departure_mach (< 0: copies only), and
+  // for the wedge the exact far-field pressure for subsonic departures.
+  double departure_mach = 0.1;
+  bool exit_pressure_exact = false;
   // wedge
   double theta_deg = 20.0, x_ramp = 0.25;
   // windtunnel_step
