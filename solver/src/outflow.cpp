@@ -73,7 +73,6 @@ std::size_t OutflowBoundary<Dim>::make_ghosts(ParticleSet<Dim>& particles, std::
     throw std::invalid_argument("outflow ghosts: n_real exceeds the particle count");
   }
   const double L = layer(reach);
-  layer_ = L;
   for (int k = 0; k < Dim; ++k) {
     const double t = L * spec_.slope[k];  // rounded to whole rows, so a lattice continues
     shift_[k] = spec_.row_spacing > 0.0 ? spec_.row_spacing * std::round(t / spec_.row_spacing) : t;
@@ -127,17 +126,6 @@ void OutflowBoundary<Dim>::update(ParticleSet<Dim>& particles) const {
   for (std::size_t g = 0; g < departed_.size(); ++g) {
     particles.x[offset_ + n + g] = departed_position(g);
   }
-}
-
-template <int Dim>
-bool OutflowBoundary<Dim>::removal_due(const ParticleSet<Dim>& particles,
-                                       std::size_t n_real) const {
-  for (std::size_t i = 0; i < n_real; ++i) {
-    if (!beyond(particles.x[i])) continue;
-    if (!departs(particles, i)) return true;
-    if (sign_ * (particles.x[i][spec_.axis] - exit_) > 0.5 * layer_) return true;
-  }
-  return false;
 }
 
 template <int Dim>

@@ -203,9 +203,9 @@ void Simulation<Dim>::transfer(StepReport& report) {
     buffer_->set_time(state_.time);
     due = buffer_->row_ready();
   }
-  // Outflows remove only when they must (OutflowBoundary::removal_due): a departing particle
-  // past the plane is already where its departed ghost would be.
-  for (const auto& o : outflows_) due = due || o.removal_due(particles_, n_real_);
+  for (const auto& o : outflows_) {
+    for (std::size_t i = 0; i < n_real_ && !due; ++i) due = o.is_beyond(particles_.x[i]);
+  }
   if (!due) return;
   BoundaryFlux<Dim> in, out;
   for (auto& o : outflows_) {

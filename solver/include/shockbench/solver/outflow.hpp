@@ -133,12 +133,6 @@ class OutflowBoundary {
   double exit_plane() const { return exit_; }  // x_exit
   // True if x lies beyond the deletion plane (remove() would delete a real particle there).
   bool is_beyond(const Vec<Dim>& x) const { return beyond(x); }
-  // True if remove() should run now: a real particle beyond the plane that will not depart
-  // (it would sit among the copies), or a departing one more than half the last layer L beyond
-  // it. Until then a departing particle past the plane is where its departed ghost would be,
-  // moving the same way, and can wait: removals (which reorder the reals and force a rebuild of
-  // the lists) then come every L / (2 v_n), not at every step.
-  bool removal_due(const ParticleSet<Dim>& particles, std::size_t n_real) const;
   std::size_t size() const { return parent_.size() + departed_.size(); }
   std::size_t offset() const { return offset_; }  // index of the first ghost
   std::span<const std::size_t> parents() const { return parent_; }
@@ -179,7 +173,6 @@ class OutflowBoundary {
   ParticleSet<Dim> departed_;                // state at departure, x = x_ref
   std::vector<std::uint8_t> departed_keep_;  // scratch of prune_departed, grows only
   std::size_t copies_ = 0;                   // the block: copies_ copies, then the departed
-  double layer_ = 0.0;                       // L of the last make_ghosts
 };
 
 }  // namespace shockbench::solver
