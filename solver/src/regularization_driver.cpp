@@ -94,6 +94,20 @@ void Regularizer<Dim>::refine(const Simulation<Dim>& sim) {
   } else {
     r = refinement_indicator(p, n, list, domain_.box, kernel, plan_.criterion.field);
   }
+  // A level jump has gradients of its own: the sums and the transfer across it are off by a few
+  // per cent (level_jump_test), which is 0.06-0.3 of the indicator. Counted, they flagged the
+  // cells at the jump, the buffer moved the jump out, and the new jump was flagged in turn until
+  // the whole box was fine (Sedov 2D, rsph-levels). Particles whose kernel reaches another level
+  // are therefore left out; a feature that matters is flagged before it reaches a jump, since
+  // the buffer keeps every jump at least buffer * h_0 from the flagged cells.
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const std::uint32_t j : list.of(i)) {
+      if (p.level[j] != p.level[i]) {
+        r[i] = 0.0;
+        break;
+      }
+    }
+  }
   grid_ = refine_levels(grid_, p, r, plan_.criterion, plan_.levels, plan_.regions,
                         support_of(plan_.transfer.kernel));
 }

@@ -123,18 +123,19 @@ Regularized<Dim> regularize(const ParticleSet<Dim>& old, std::size_t n_real,
   validate_inputs(old, n_real, nodes, levels, gather, first_id);
 
   const double support = support_of(options.kernel);
+  // M4' reaches 2 Delta along each axis, sqrt(d) 2 Delta at the corners, on the coarser of the
+  // pair's spacings (scatter_transfer.cpp): either side's reach can be the one that counts.
+  const double m4_reach = 2.0 * std::sqrt(double(Dim)) / levels.eta;
+  const double reach_factor =
+      options.smoothing == TransferSmoothing::m4prime ? std::max(support, m4_reach) : support;
   std::vector<double> reach(n_real);
-  for (std::size_t j = 0; j < n_real; ++j) reach[j] = support * old.h[j];
+  for (std::size_t j = 0; j < n_real; ++j) reach[j] = reach_factor * old.h[j];
   // The symmetric kernels reach as far as the larger support of the pair.
   std::vector<double> node_reach;
   if (options.smoothing != TransferSmoothing::particle) {
     node_reach.resize(nodes.size());
-    // M4' reaches 2 Delta_k along each axis: sqrt(d) 2 Delta_k at the corners.
-    const double m4_reach = 2.0 * std::sqrt(double(Dim)) / levels.eta;
     for (std::size_t k = 0; k < nodes.size(); ++k) {
-      node_reach[k] =
-          (options.smoothing == TransferSmoothing::m4prime ? std::max(support, m4_reach) : support)
-          * levels.h(nodes.level[k]);
+      node_reach[k] = reach_factor * levels.h(nodes.level[k]);
     }
   }
   const NodePairs pairs =

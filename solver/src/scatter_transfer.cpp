@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <array>
 #include <limits>
 
@@ -62,9 +63,14 @@ NodeFields<Dim> scatter_transfer(const ParticleSet<Dim>& old, const LevelNodes<D
           const Vec<Dim> image = reflect_point(old.x[j], by_particle.pattern[s], box);
           const Vec<Dim> d = box.separation(nodes.x[k], image);
           const double h_k = h_of_level[nodes.level[k]];
-          weight[s] = nodes.volume[k]
-                      * (use_m4 ? m4prime_weight<Dim>(d, h_k / levels.eta)
-                                : transfer_kernel<K>(smoothing, d.norm(), old.h[j], h_k));
+          // M4' on the coarser of the two spacings. On the node's own spacing a coarse particle
+          // meeting finer nodes (a region refined) is interpolated, not spread: M4' is 1 at its
+          // own node and 0 at every other, so every other fine node got no mass, and the
+          // refinement indicator then flagged the whole box (Sedov, rsph-levels).
+          weight[s] =
+              nodes.volume[k]
+              * (use_m4 ? m4prime_weight<Dim>(d, std::max(h_k, old.h[j]) / levels.eta)
+                        : transfer_kernel<K>(smoothing, d.norm(), old.h[j], h_k));
           total += weight[s];
         }
         if (!(total > 0.0)) {

@@ -189,6 +189,35 @@ TEST(RegularizationRun, RestartWithTheRegularizerStateRepeatsTheRunBitForBit) {
   EXPECT_THROW(mine.restore(other.state()), std::invalid_argument);
 }
 
+// A level jump's own gradients (the sums across it are off by a few per cent: the indicator
+// reads 0.057 there in a uniform state at rest, 0.002 elsewhere) must not flag it: with r_up below
+// that, counting them grows the fine region by the buffer at every regularization. A static fine
+// box in a uniform state stays exactly that box.
+TEST(RegularizationRun, ALevelJumpDoesNotFlagItself) {
+  const auto domain = test::uniform_domain<2>(FaceKind::periodic);
+  const LevelHierarchy levels{.h0 = 1.2 / 8.0, .eta = 1.2, .max_level = 1};
+  auto plan = plan_of<2>(levels, 1);
+  plan.regions.boxes.push_back({1, Vec<2>(0.5, 0.0), Vec<2>(1.0, 1.0)});
+  plan.refine = true;
+  plan.criterion.r_up = 0.04;
+  plan.criterion.r_down = 0.01;
+  auto grid = make_level_grid(domain.box, levels);
+  apply_level_regions(grid, plan.regions, levels);
+  auto p = test::particles_on_nodes(make_level_nodes<2>(grid, {}), levels, 1.0);
+  for (auto& u : p.u) u = 1.0;  // at rest, p = 0.4 everywhere
+  const std::size_t n0 = p.size();
+  Simulation<2> sim(std::move(p), domain, stepwise_scheme(1.2));
+  Regularizer<2> reg(plan, domain);
+  for (int k = 0; k < 3; ++k) {
+    sim.step(1.0);
+    reg.after_step(sim);
+  }
+  std::size_t fine_cells = 0;
+  for (const auto level : reg.grid().level) fine_cells += level;
+  EXPECT_EQ(fine_cells, reg.grid().size() / 2) << "the static half only";
+  EXPECT_EQ(sim.n_real(), n0);
+}
+
 // Key of a lattice position (sub-cell index at the finest spacing).
 std::pair<long, long> key_of(const Vec<2>& x, double fine) {
   return {std::lround(x[0] / fine - 0.5), std::lround(x[1] / fine - 0.5)};

@@ -164,8 +164,9 @@ TEST(RegularizeOnLattice, ANonUniformFieldIsSmoothedByTheLatticeFilter) {
 }
 
 // A uniform state across a level jump: the scatter changes the masses near the jump (its weights
-// are not symmetric there), by how much depends on the transfer kernel, and nowhere beyond the
-// reach of either lattice. The gather (shepard or linear) reproduces the uniform state exactly.
+// are not symmetric there), by how much depends on the transfer kernel (2% for M4', 3-5% for the
+// SPH kernel averages, 18-20% for the particle's own kernel), and nowhere beyond the reach of
+// either lattice. The gather (shepard or linear) reproduces the uniform state exactly.
 TEST(RegularizeOnLattice, AtALevelJumpOnlyTheInterfaceChanges) {
   for (const double eta : {1.2, 1.5, 2.0}) {
     const LevelHierarchy levels{.h0 = eta / 16.0, .eta = eta, .max_level = 1};
@@ -177,7 +178,7 @@ TEST(RegularizeOnLattice, AtALevelJumpOnlyTheInterfaceChanges) {
     const auto nodes = make_level_nodes<2>(grid, {});
     const auto old = uniform_on_nodes(nodes, levels, Vec<2>(0.3, 0.1));
     for (const auto smoothing : {TransferSmoothing::particle, TransferSmoothing::mean_h,
-                                 TransferSmoothing::kernel_average}) {
+                                 TransferSmoothing::kernel_average, TransferSmoothing::m4prime}) {
       RegularizationOptions options;
       options.smoothing = smoothing;
       const auto result = regularize(old, old.size(), nodes, levels, domain, options, 0);
@@ -197,6 +198,12 @@ TEST(RegularizeOnLattice, AtALevelJumpOnlyTheInterfaceChanges) {
           eta, std::string(to_string(smoothing)).c_str(), near, far);
       EXPECT_TRUE(close_abs(far, 0.0, 1e-13, "mass change away from the jump"));
       EXPECT_GT(near, 1e-6);
+      if (smoothing == TransferSmoothing::m4prime) {
+        // M4' on the coarser spacing of each pair: 0.020 for every eta. On the node's own
+        // spacing a coarse particle was interpolated onto the fine nodes, not spread: 0.30, and
+        // repeated every few steps it flagged the whole Sedov box for refinement.
+        EXPECT_LT(near, 0.05) << "M4' across the jump";
+      }
       EXPECT_TRUE(close_abs(result.report.drift.mass, 0.0, 1e-13, "mass drift"));
     }
     RegularizationOptions gather;
@@ -206,6 +213,7 @@ TEST(RegularizeOnLattice, AtALevelJumpOnlyTheInterfaceChanges) {
                           "gather (linear) across the jump: worst change"));
   }
 }
+
 
 }  // namespace
 }  // namespace shockbench::solver

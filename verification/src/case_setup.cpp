@@ -109,9 +109,16 @@ sv::InitialConditions<Dim> sod_initial(ParameterSet& p, const CaseSettings& s) {
 }
 
 template <int Dim>
-sv::InitialConditions<Dim> sedov_initial(ParameterSet& p, const CaseSettings& s) {
+sv::InitialConditions<Dim> sedov_initial(ParameterSet& p, const CaseSettings& s,
+                                         bool regularized) {
   sv::SedovParams q;
   q.resolution = s.resolution;
+  // A particle at the origin needs an odd row count (25 at resolution 24, spacing 1/25), while
+  // the regularization lattice has 1 / resolution: transferred onto it, the uniform gas beat
+  // against it (masses off by up to 30% a quarter of the box out) and the refinement indicator
+  // flagged the whole box. Regularized runs start on that lattice itself (even count, the origin
+  // between particles).
+  if (regularized) q.centre = sv::LatticeCentre::origin_between_particles;
   q.gamma = s.scheme.gamma;
   q.rho0 = p.number(kIC, "rho0", Range::positive());
   q.p0 = p.number(kIC, "p0", Range::non_negative());
@@ -226,10 +233,10 @@ PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& re
   s.options.skin = p.number("Run", "skin", Range::closed(0.0, 1.0), 0.15);
   s.metrics = read_metrics(p);
 
-  if (s.problem == "sod") out.initial = sod_initial<Dim>(p, s);
-  if (s.problem == "sedov") out.initial = sedov_initial<Dim>(p, s);
-  if (s.problem == "noh") out.initial = noh_initial<Dim>(p, s);
   out.regularization = read_regularization<Dim>(p, s.scheme.kernel, s.scheme.eta, s.resolution);
+  if (s.problem == "sod") out.initial = sod_initial<Dim>(p, s);
+  if (s.problem == "sedov") out.initial = sedov_initial<Dim>(p, s, out.regularization.has_value());
+  if (s.problem == "noh") out.initial = noh_initial<Dim>(p, s);
   out.boundary = out.initial.boundary;
   if (is_flow_problem(s.problem)) {
     if constexpr (Dim == 2) {
