@@ -488,8 +488,9 @@
 
 # The Mach 3 wind tunnel with a step (issue 6): the pressure in the step's lower corner at t = 4
 # against the Rayleigh pitot ratio p02/p1 = 12.061 (NACA 1135 eq. 100, M = 3, gamma = 1.4).
-# Measured 2026-12-14: 11.69 (-3.1%) at 40, 11.93 (-1.1%) at 80, the middle of the ladder; the
-# 80 run takes ~4 minutes of one core (slow). 2026-12-20: 12.05 (-0.13%) at 160.
+# Measured 2026-12-20 with departures at the exits: 11.73 (-2.75%) at 40, 11.95 (-0.91%) at 80,
+# the middle of the ladder, 11.95 (-0.89%) at 160 (with copies: -3.1%, -1.06%, -0.13%); the 80
+# run takes ~3.5 minutes of one core (slow).
 - id: windtunnel-step-2d-pitot-80
   case: windtunnel-step
   dim: 2
@@ -499,7 +500,7 @@
   absolute: true
   max: 0.05
   label: slow
-  reason: "corner pressure within 5% of the pitot value 12.06; measured 11.93 (-1.06%), margin 3.9%"
+  reason: "corner pressure within 5% of the pitot value 12.06; measured 11.95 (-0.91%), margin 4.1%"
 
 - id: windtunnel-step-2d-mass-balance-80
   case: windtunnel-step
