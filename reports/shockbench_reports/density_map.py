@@ -3,6 +3,8 @@ coloured by density, beside the error against the exact density, with the exact 
 them: a circle of the exact shock radius for radial cases, lines at the exact shock and contact
 positions for planar ones (Sod in 2D and 3D)."""
 
+import textwrap
+
 import numpy as np
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle
@@ -156,7 +158,10 @@ def plot_density_map(
         sub.append(f"{len(pick):,} of {len(sel):,} particles drawn")
     elif how:
         sub.append(f"{len(sel):,} particles")
-    fig.suptitle(title + ("\n" + ", ".join(sub) if sub else ""), fontsize=11)
+    # Wrapped to the figure's width: a title with overrides ("set Case:theta_deg=30") ran off it.
+    width_chars = max(40, int(fig.get_figwidth() * 72 / 6.5))
+    lines = textwrap.wrap(title, width_chars) + ([", ".join(sub)] if sub else [])
+    fig.suptitle("\n".join(lines), fontsize=11)
     if handles:
         fig.legend(
             handles=handles, loc="lower center", ncol=len(handles), frameon=False, bbox_to_anchor=(0.5, 0.0)

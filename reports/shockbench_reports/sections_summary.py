@@ -329,14 +329,6 @@ def comparison(suite, colours, images):
     return "".join(out)
 
 
-# The case metrics the comparison shows (verification/src/variant_comparison.cpp lists the same).
-COMPARISON_METRICS = (
-    "beta_error_deg", "p2_p1_error", "rho2_rho1_error", "corner_pressure_error", "bow_shock_standoff",
-    "mach_stem_height", "reflected_shock_roof_x", "reflected_shock_step_x", "step_top_entropy",
-    "shock_radius_error", "post_shock_density_error", "contact_width",
-)
-
-
 def metrics_comparison(suite, colours):
     """Per case with metrics: the finest ladder run of each variant, its particles, wall time and
     metrics (the flow cases have no L1 against an exact solution; these are their figures)."""
@@ -354,7 +346,7 @@ def metrics_comparison(suite, colours):
             rows.append((v, fin, fin.metrics if isinstance(fin.metrics, dict) else {}))
         keys = [
             k
-            for k in COMPARISON_METRICS
+            for k in suite.results.get("comparison_metrics", [])
             if any(isinstance(m.get(k), (int, float)) and not isinstance(m.get(k), bool) for _, _, m in rows)
         ]
         if not keys:

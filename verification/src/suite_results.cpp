@@ -6,6 +6,7 @@
 
 #include <shockbench/verification/build_info.hpp>
 #include <shockbench/verification/suite_results.hpp>
+#include <shockbench/verification/variant_comparison.hpp>
 
 namespace shockbench::verification {
 namespace {
@@ -161,6 +162,7 @@ nlohmann::json results_json(const SuiteHeader& header, const SuitePlan& plan,
   j["wall_s"] = header.wall_s;
   j["variants"] = header.variants;
   j["expected_order"] = 1.0;  // every case so far is discontinuous: first order
+  j["comparison_metrics"] = comparison_metrics();  // the report's metrics table reads these
   nlohmann::json runs = nlohmann::json::array();
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     const auto& r = plan.runs[i];
