@@ -99,4 +99,8 @@ inline constexpr const char* reserved_groups[] = {
     "RuntimePars", "SubgridScheme", "Parameters",        "HydroScheme", "Code",
     "RunState",    "PartType0",     "Reference"};
 
+// Root groups /OutflowDeparted0, 1, ...: the outflows' departed particles (Snapshot::departed),
+// with PartType0's datasets. Extra groups must not start with it either.
+inline constexpr const char* departed_group = "OutflowDeparted";
+
 }  // namespace shockbench::solver::snapshot_detail

@@ -99,6 +99,7 @@ void read_provenance(const Location& root, SnapshotMetadata<Dim>& md) {
   // Every other root group that is a group is a free-form extra group.
   for (const auto& name : hdf5::link_names(root)) {
     if (is_one_of(name, snapshot_detail::reserved_groups)) continue;
+    if (name.rfind(snapshot_detail::departed_group, 0) == 0) continue;  // read_snapshot's
     hdf5::Handle object(H5Oopen(root.id, name.c_str(), H5P_DEFAULT), H5Oclose);
     if (!object.valid() || H5Iget_type(object.get()) != H5I_GROUP) continue;
     md.extra_groups.push_back(
@@ -106,15 +107,19 @@ void read_provenance(const Location& root, SnapshotMetadata<Dim>& md) {
   }
 }
 
+// n: the count the header gives (checked against Coordinates before allocating, so a corrupt
+// count cannot trigger a huge allocation); for a departed group, whatever Coordinates holds.
 template <int Dim>
-void read_particles(const Location& root, std::size_t n, ParticleSet<Dim>& particles) {
-  hdf5::Handle g = hdf5::open_group(root, "PartType0");
-  const Location part{g.get(), "/PartType0"};
-  // Checked before allocating, so a corrupt count cannot trigger a huge allocation.
+void read_particles(const Location& root, std::size_t n, ParticleSet<Dim>& particles,
+                    const std::string& group = "PartType0", bool count_from_data = false) {
+  hdf5::Handle g = hdf5::open_group(root, group);
+  const Location part{g.get(), "/" + group};
   const std::vector<hsize_t> shape = hdf5::dataset_shape(part, "Coordinates");
+  if (count_from_data && shape.size() == 2) n = static_cast<std::size_t>(shape[0]);
   if (shape != std::vector<hsize_t>{n, snapshot_detail::vector_columns})
-    throw std::runtime_error("dataset /PartType0/Coordinates does not have shape "
-                             + std::to_string(n) + " x 3 (NumPart_ThisFile)");
+    throw std::runtime_error("dataset /" + group + "/Coordinates does not have shape "
+                             + std::to_string(n) + " x 3"
+                             + (count_from_data ? "" : " (NumPart_ThisFile)"));
   particles.resize(n);
   std::vector<double> rows;
   auto read_one = [&](const auto& spec) {
@@ -148,6 +153,11 @@ Snapshot<Dim> read_snapshot(const std::filesystem::path& path) {
     const std::size_t n = read_header(root, snapshot.metadata);
     read_provenance(root, snapshot.metadata);
     read_particles(root, n, snapshot.particles);
+    for (std::size_t k = 0;; ++k) {
+      const std::string group = snapshot_detail::departed_group + std::to_string(k);
+      if (!hdf5::has_link(root, group)) break;
+      read_particles(root, 0, snapshot.departed.emplace_back(), group, true);
+    }
     return snapshot;
   } catch (const std::runtime_error& e) {
     throw std::runtime_error("snapshot " + path.string() + ": " + e.what());

@@ -42,6 +42,8 @@ void validate(const SnapshotMetadata<Dim>& md) {
                                   + "' must be non-empty and contain no '/'");
     for (const char* r : snapshot_detail::reserved_groups)
       if (g.name == r) throw std::invalid_argument("extra group name '" + g.name + "' is reserved");
+    if (g.name.rfind(snapshot_detail::departed_group, 0) == 0)
+      throw std::invalid_argument("extra group name '" + g.name + "' is reserved (departed sets)");
     if (!seen.insert(g.name).second)
       throw std::invalid_argument("extra group name '" + g.name + "' appears twice");
   }
@@ -199,9 +201,10 @@ void write_unit_attributes(const Location& d, const snapshot_detail::UnitExponen
 }
 
 template <int Dim>
-void write_particles(const Location& root, const ParticleSet<Dim>& particles, std::size_t n) {
-  hdf5::Handle g = hdf5::create_group(root, "PartType0");
-  const Location part{g.get(), "/PartType0"};
+void write_particles(const Location& root, const ParticleSet<Dim>& particles, std::size_t n,
+                     const std::string& group = "PartType0") {
+  hdf5::Handle g = hdf5::create_group(root, group);
+  const Location part{g.get(), "/" + group};
   std::vector<double> rows;  // N x 3 buffer of a vector field, reused
   auto write_one = [&](const auto& spec) {
     const auto& field = particles.*(spec.member);
@@ -226,7 +229,7 @@ void write_particles(const Location& root, const ParticleSet<Dim>& particles, st
 
 template <int Dim>
 void write_file(const std::filesystem::path& path, const ParticleSet<Dim>& particles, std::size_t n,
-                const SnapshotMetadata<Dim>& md) {
+                const SnapshotMetadata<Dim>& md, std::span<const ParticleSet<Dim>> departed) {
   hdf5::Handle file = hdf5::create_file(path);
   hdf5::Handle root_group = hdf5::group(H5Gopen2(file.get(), "/", H5P_DEFAULT), "opening /");
   const Location root{root_group.get(), "/"};
@@ -234,6 +237,10 @@ void write_file(const std::filesystem::path& path, const ParticleSet<Dim>& parti
   write_tool_groups(root, md.box);
   write_provenance(root, md);
   write_particles(root, particles, n);
+  for (std::size_t k = 0; k < departed.size(); ++k) {
+    write_particles(root, departed[k], departed[k].size(),
+                    snapshot_detail::departed_group + std::to_string(k));
+  }
   root_group.close("/");
   file.close("the file");
 }
@@ -242,8 +249,10 @@ void write_file(const std::filesystem::path& path, const ParticleSet<Dim>& parti
 
 template <int Dim>
 void write_snapshot(const std::filesystem::path& path, const ParticleSet<Dim>& particles,
-                    std::size_t n_write, const SnapshotMetadata<Dim>& metadata) {
+                    std::size_t n_write, const SnapshotMetadata<Dim>& metadata,
+                    std::span<const ParticleSet<Dim>> departed) {
   particles.check_consistent();
+  for (const auto& set : departed) set.check_consistent();
   if (n_write > particles.size())
     throw std::invalid_argument("write_snapshot: n_write = " + std::to_string(n_write)
                                 + " must be at most the particle count "
@@ -252,7 +261,7 @@ void write_snapshot(const std::filesystem::path& path, const ParticleSet<Dim>& p
   const hdf5::ErrorPrintingOff quiet;
   try {
     write_atomically(path, [&](const std::filesystem::path& tmp) {
-      write_file(tmp, particles, n_write, metadata);
+      write_file(tmp, particles, n_write, metadata, departed);
     });
   } catch (const std::runtime_error& e) {
     throw std::runtime_error("snapshot " + path.string() + ": " + e.what());
@@ -260,10 +269,10 @@ void write_snapshot(const std::filesystem::path& path, const ParticleSet<Dim>& p
 }
 
 template void write_snapshot<1>(const std::filesystem::path&, const ParticleSet<1>&, std::size_t,
-                                const SnapshotMetadata<1>&);
+                                const SnapshotMetadata<1>&, std::span<const ParticleSet<1>>);
 template void write_snapshot<2>(const std::filesystem::path&, const ParticleSet<2>&, std::size_t,
-                                const SnapshotMetadata<2>&);
+                                const SnapshotMetadata<2>&, std::span<const ParticleSet<2>>);
 template void write_snapshot<3>(const std::filesystem::path&, const ParticleSet<3>&, std::size_t,
-                                const SnapshotMetadata<3>&);
+                                const SnapshotMetadata<3>&, std::span<const ParticleSet<3>>);
 
 }  // namespace shockbench::solver

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -14,7 +16,9 @@
 #include <shockbench/solver/boundary_spec.hpp>
 #include <shockbench/solver/corner_fix.hpp>
 #include <shockbench/solver/lattice.hpp>
+#include <shockbench/solver/restart.hpp>
 #include <shockbench/solver/simulation.hpp>
+#include <shockbench/solver/snapshot.hpp>
 #include <shockbench/testing/close_to.hpp>
 
 namespace shockbench::solver {
@@ -228,6 +232,45 @@ TEST(SimulationOpen, ChannelWithDeparturesRestartsBitForBit) {
   }
   EXPECT_TRUE(testing::close_abs(dv, 0.0, 2e-3, "max |v - V| / V in the measured domain"));
   EXPECT_TRUE(testing::close_abs(a.worst_errors().mass, 0.0, 1e-13, "mass balance"));
+}
+
+// The same through a restart file: the snapshot holds the reals, the RunState and the departed
+// sets (/OutflowDeparted0), every field bit for bit, and the run resumed from it is the same.
+TEST(SimulationOpen, ChannelWithDeparturesRestartsFromAFileBitForBit) {
+  const SimulationOptions options;
+  Channel c = mach3_channel(options);
+  c.spec.outflows[0].departure_mach = 0.1;
+  Simulation<2> a(c.particles, c.spec, standard_scheme(), options);
+  a.run_until(0.1);
+  a.sync_point();
+  const auto path = std::filesystem::temp_directory_path() / "shockbench_departed_restart.h5";
+  SnapshotMetadata<2> md;
+  md.box = c.spec.walls.box;
+  record_run_state(a, md);
+  const auto departed = a.departed();
+  write_snapshot(path, a.particles(), a.n_real(), md, std::span(departed));
+  const Snapshot<2> snap = read_snapshot<2>(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(snap.departed.size(), 1u);
+  ASSERT_EQ(snap.departed[0].size(), departed[0].size());
+  for (std::size_t g = 0; g < departed[0].size(); ++g) {
+    ASSERT_EQ(snap.departed[0].x[g], departed[0].x[g]) << g;
+    ASSERT_EQ(snap.departed[0].v[g], departed[0].v[g]) << g;
+    ASSERT_EQ(snap.departed[0].rho[g], departed[0].rho[g]) << g;
+    ASSERT_EQ(snap.departed[0].id[g], departed[0].id[g]) << g;
+  }
+  const RestartState<2> restart = restart_state(snap.metadata);
+  Simulation<2> b(snap.particles, c.spec, standard_scheme(), options, restart.state,
+                  restart.initial);
+  b.restore_departed(snap.departed);
+  a.run_until(0.2);
+  b.run_until(0.2);
+  ASSERT_EQ(a.n_real(), b.n_real());
+  for (std::size_t i = 0; i < a.n_real(); ++i) {
+    ASSERT_EQ(a.particles().x[i], b.particles().x[i]) << i;
+    ASSERT_EQ(a.particles().v[i], b.particles().v[i]) << i;
+    ASSERT_EQ(a.particles().u[i], b.particles().u[i]) << i;
+  }
 }
 
 // Mach 3 through a channel: inflow buffer on the left, outflow on the right, periodic in y. The

@@ -34,6 +34,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <utility>
 #include <variant>
@@ -95,6 +96,10 @@ template <int Dim>
 struct Snapshot {
   ParticleSet<Dim> particles;
   SnapshotMetadata<Dim> metadata;
+  // The outflows' departed particles of a restart file (Simulation::departed(), outflow.hpp),
+  // one set per outflow, in groups /OutflowDeparted0, 1, ... with PartType0's datasets. Empty
+  // when the file has none.
+  std::vector<ParticleSet<Dim>> departed;
 };
 
 // Writes particles [0, n_write) (the real particles; ghosts stored after them are excluded) and
@@ -102,9 +107,11 @@ struct Snapshot {
 // Throws std::invalid_argument if n_write > particles.size() or a metadata key is empty,
 // duplicated or reserved (message names it); std::runtime_error (naming the file) if HDF5 or
 // the file system fails, in which case `path` is left as it was.
+// `departed`: the outflows' departed sets of a restart file (Snapshot::departed), if any.
 template <int Dim>
 void write_snapshot(const std::filesystem::path& path, const ParticleSet<Dim>& particles,
-                    std::size_t n_write, const SnapshotMetadata<Dim>& metadata);
+                    std::size_t n_write, const SnapshotMetadata<Dim>& metadata,
+                    std::span<const ParticleSet<Dim>> departed = {});
 
 // Reads a snapshot written by write_snapshot back, every field bit for bit, and its metadata
 // (lists in the order written; groups other than the standard ones become extra_groups).
@@ -115,11 +122,14 @@ template <int Dim>
 Snapshot<Dim> read_snapshot(const std::filesystem::path& path);
 
 extern template void write_snapshot<1>(const std::filesystem::path&, const ParticleSet<1>&,
-                                       std::size_t, const SnapshotMetadata<1>&);
+                                       std::size_t, const SnapshotMetadata<1>&,
+                                       std::span<const ParticleSet<1>>);
 extern template void write_snapshot<2>(const std::filesystem::path&, const ParticleSet<2>&,
-                                       std::size_t, const SnapshotMetadata<2>&);
+                                       std::size_t, const SnapshotMetadata<2>&,
+                                       std::span<const ParticleSet<2>>);
 extern template void write_snapshot<3>(const std::filesystem::path&, const ParticleSet<3>&,
-                                       std::size_t, const SnapshotMetadata<3>&);
+                                       std::size_t, const SnapshotMetadata<3>&,
+                                       std::span<const ParticleSet<3>>);
 extern template Snapshot<1> read_snapshot<1>(const std::filesystem::path&);
 extern template Snapshot<2> read_snapshot<2>(const std::filesystem::path&);
 extern template Snapshot<3> read_snapshot<3>(const std::filesystem::path&);
