@@ -151,8 +151,9 @@ class Simulation {
   // The outflows' departed particles (outflow.hpp, departed_state), one set per outflow in the
   // spec's order. A restart that should repeat the run bit for bit passes them back to
   // restore_departed before its first step (throws std::invalid_argument if the count of sets
-  // differs from the outflows'). A restart without them refills the departed layer within
-  // L / v_n of the exits and differs from the uninterrupted run there.
+  // differs from the outflows'); write_snapshot stores them in a restart file
+  // (Snapshot::departed). A restart without them refills the departed layer within L / v_n of
+  // the exits and differs from the uninterrupted run there.
   std::vector<ParticleSet<Dim>> departed() const;
   void restore_departed(std::vector<ParticleSet<Dim>> departed);
 
