@@ -51,17 +51,7 @@ BoundaryFlux<Dim> OutflowBoundary<Dim>::remove(ParticleSet<Dim>& particles, std:
       if (departs(particles, i)) depart(particles, i);
     }
   }
-  const std::size_t kept = n_real - removed.particles;
-  if (removed.particles > 0) {
-    // Stable in-place compaction of every field (a kept particle only ever moves down).
-    particles.for_each_field([&](auto& field) {
-      std::size_t w = 0;
-      for (std::size_t i = 0; i < n_real; ++i) {
-        if (keep_[i] != 0) field[w++] = field[i];
-      }
-    });
-  }
-  particles.resize(kept);  // shrinking never reallocates
+  particles.keep_where(keep_);  // the kept reals, in order; erases [n_real, end) too
   return removed;
 }
 
@@ -155,23 +145,12 @@ void OutflowBoundary<Dim>::depart(const ParticleSet<Dim>& particles, std::size_t
 template <int Dim>
 void OutflowBoundary<Dim>::prune_departed(double L,
                                           const std::function<bool(const Vec<Dim>&)>& accept) {
-  const std::size_t n = departed_.size();
-  departed_keep_.resize(n);
-  std::size_t kept = 0;
-  for (std::size_t g = 0; g < n; ++g) {
+  keep_.resize(departed_.size());
+  for (std::size_t g = 0; g < departed_.size(); ++g) {
     const Vec<Dim> x = departed_position(g);
-    const bool keep = sign_ * (x[spec_.axis] - exit_) < L && (!accept || accept(x));
-    departed_keep_[g] = keep ? 1 : 0;
-    kept += keep ? 1 : 0;
+    keep_[g] = sign_ * (x[spec_.axis] - exit_) < L && (!accept || accept(x)) ? 1 : 0;
   }
-  if (kept == n) return;
-  departed_.for_each_field([&](auto& field) {
-    std::size_t w = 0;
-    for (std::size_t g = 0; g < n; ++g) {
-      if (departed_keep_[g] != 0) field[w++] = field[g];
-    }
-  });
-  departed_.resize(kept);
+  departed_.keep_where(keep_);
 }
 
 template <int Dim>

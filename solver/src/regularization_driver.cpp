@@ -95,11 +95,12 @@ void Regularizer<Dim>::refine(const Simulation<Dim>& sim) {
     r = refinement_indicator(p, n, list, domain_.box, kernel, plan_.criterion.field);
   }
   // A level jump has gradients of its own: the sums and the transfer across it are off by a few
-  // per cent (level_jump_test), which is 0.06-0.3 of the indicator. Counted, they flagged the
-  // cells at the jump, the buffer moved the jump out, and the new jump was flagged in turn until
-  // the whole box was fine (Sedov 2D, rsph-levels). Particles whose kernel reaches another level
-  // are therefore left out; a feature that matters is flagged before it reaches a jump, since
-  // the buffer keeps every jump at least buffer * h_0 from the flagged cells.
+  // per cent (level_jump_test), 0.057 of the indicator at a static jump in a uniform state
+  // (0.002 elsewhere). Counted, they can flag the cells at the jump, the buffer moves the jump
+  // out, and the new jump is flagged in turn (regularization_run_test, r_up = 0.04). Particles
+  // whose kernel reaches another level are therefore left out; a feature that matters is flagged
+  // before it reaches a jump, since the buffer keeps every jump at least buffer * h_0 from the
+  // flagged cells.
   for (std::size_t i = 0; i < n; ++i) {
     for (const std::uint32_t j : list.of(i)) {
       if (p.level[j] != p.level[i]) {

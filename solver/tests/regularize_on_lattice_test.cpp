@@ -200,8 +200,8 @@ TEST(RegularizeOnLattice, AtALevelJumpOnlyTheInterfaceChanges) {
       EXPECT_GT(near, 1e-6);
       if (smoothing == TransferSmoothing::m4prime) {
         // M4' on the coarser spacing of each pair: 0.020 for every eta. On the node's own
-        // spacing a coarse particle was interpolated onto the fine nodes, not spread: 0.30, and
-        // repeated every few steps it flagged the whole Sedov box for refinement.
+        // spacing it was 0.302, and repeated every few steps it flagged the whole Sedov box for
+        // refinement.
         EXPECT_LT(near, 0.05) << "M4' across the jump";
       }
       EXPECT_TRUE(close_abs(result.report.drift.mass, 0.0, 1e-13, "mass drift"));
@@ -213,7 +213,6 @@ TEST(RegularizeOnLattice, AtALevelJumpOnlyTheInterfaceChanges) {
                           "gather (linear) across the jump: worst change"));
   }
 }
-
 
 }  // namespace
 }  // namespace shockbench::solver

@@ -173,6 +173,22 @@ Channel mach3_channel(const SimulationOptions& options) {
   return c;
 }
 
+// The reals of two runs, bit for bit: count, then id, x, v and u of each (the first difference
+// named).
+::testing::AssertionResult same_reals(const Simulation<2>& a, const Simulation<2>& b) {
+  if (a.n_real() != b.n_real()) {
+    return ::testing::AssertionFailure() << "n_real " << a.n_real() << " vs " << b.n_real();
+  }
+  const auto& p = a.particles();
+  const auto& q = b.particles();
+  for (std::size_t i = 0; i < a.n_real(); ++i) {
+    if (p.id[i] != q.id[i] || p.x[i] != q.x[i] || p.v[i] != q.v[i] || p.u[i] != q.u[i]) {
+      return ::testing::AssertionFailure() << "particle " << i << " (id " << p.id[i] << ") differs";
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
 // A restart at a sync point (the reals and the RunState, as a snapshot keeps them) repeats the
 // uninterrupted run bit for bit, the inflow buffer resuming from the rows joined.
 TEST(SimulationOpen, ChannelRestartsBitForBit) {
@@ -186,14 +202,8 @@ TEST(SimulationOpen, ChannelRestartsBitForBit) {
   Simulation<2> b(saved, c.spec, standard_scheme(), options, a.state(), a.initial_totals());
   a.run_until(0.2);
   b.run_until(0.2);
-  ASSERT_EQ(a.n_real(), b.n_real());
+  ASSERT_TRUE(same_reals(a, b));
   ASSERT_EQ(a.state().inflow_rows_joined, b.state().inflow_rows_joined);
-  for (std::size_t i = 0; i < a.n_real(); ++i) {
-    ASSERT_EQ(a.particles().id[i], b.particles().id[i]) << i;
-    ASSERT_EQ(a.particles().x[i], b.particles().x[i]) << i;
-    ASSERT_EQ(a.particles().v[i], b.particles().v[i]) << i;
-    ASSERT_EQ(a.particles().u[i], b.particles().u[i]) << i;
-  }
   EXPECT_EQ(a.worst_errors().energy >= 0, true);
   EXPECT_EQ(a.state().boundary_work, b.state().boundary_work);
 }
@@ -218,14 +228,10 @@ TEST(SimulationOpen, ChannelWithDeparturesRestartsBitForBit) {
   EXPECT_THROW(b.restore_departed({}), std::invalid_argument);
   a.run_until(0.2);
   b.run_until(0.2);
-  ASSERT_EQ(a.n_real(), b.n_real());
+  ASSERT_TRUE(same_reals(a, b));
   double dv = 0.0;
   const InflowState state;
   for (std::size_t i = 0; i < a.n_real(); ++i) {
-    ASSERT_EQ(a.particles().id[i], b.particles().id[i]) << i;
-    ASSERT_EQ(a.particles().x[i], b.particles().x[i]) << i;
-    ASSERT_EQ(a.particles().v[i], b.particles().v[i]) << i;
-    ASSERT_EQ(a.particles().u[i], b.particles().u[i]) << i;
     if (a.particles().x[i][0] <= 1.0) {
       dv = std::max(dv, (a.particles().v[i] - Vec<2>(state.speed, 0)).norm() / state.speed);
     }
@@ -265,12 +271,7 @@ TEST(SimulationOpen, ChannelWithDeparturesRestartsFromAFileBitForBit) {
   b.restore_departed(snap.departed);
   a.run_until(0.2);
   b.run_until(0.2);
-  ASSERT_EQ(a.n_real(), b.n_real());
-  for (std::size_t i = 0; i < a.n_real(); ++i) {
-    ASSERT_EQ(a.particles().x[i], b.particles().x[i]) << i;
-    ASSERT_EQ(a.particles().v[i], b.particles().v[i]) << i;
-    ASSERT_EQ(a.particles().u[i], b.particles().u[i]) << i;
-  }
+  EXPECT_TRUE(same_reals(a, b));
 }
 
 // Mach 3 through a channel: inflow buffer on the left, outflow on the right, periodic in y. The

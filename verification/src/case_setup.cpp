@@ -109,8 +109,7 @@ sv::InitialConditions<Dim> sod_initial(ParameterSet& p, const CaseSettings& s) {
 }
 
 template <int Dim>
-sv::InitialConditions<Dim> sedov_initial(ParameterSet& p, const CaseSettings& s,
-                                         bool regularized) {
+sv::InitialConditions<Dim> sedov_initial(ParameterSet& p, const CaseSettings& s, bool regularized) {
   sv::SedovParams q;
   q.resolution = s.resolution;
   // A particle at the origin needs an odd row count (25 at resolution 24, spacing 1/25), while

@@ -168,11 +168,10 @@ class OutflowBoundary {
   Vec<Dim> shift_ = Vec<Dim>::Zero();
   std::size_t offset_ = 0;
   std::vector<std::size_t> parent_;
-  std::vector<std::uint8_t> keep_;  // scratch of remove(), grows only
+  std::vector<std::uint8_t> keep_;  // scratch of remove() and prune_departed(), grows only
   double time_ = 0.0;
-  ParticleSet<Dim> departed_;                // state at departure, x = x_ref
-  std::vector<std::uint8_t> departed_keep_;  // scratch of prune_departed, grows only
-  std::size_t copies_ = 0;                   // the block: copies_ copies, then the departed
+  ParticleSet<Dim> departed_;  // state at departure, x = x_ref
+  std::size_t copies_ = 0;     // the block: copies_ copies, then the departed
 };
 
 }  // namespace shockbench::solver

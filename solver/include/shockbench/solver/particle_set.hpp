@@ -100,6 +100,23 @@ struct ParticleSet {
     });
   }
 
+  // Keeps the particles i < keep.size() with keep[i] != 0, in order, and drops the others and
+  // every particle after keep.size(). A kept particle only ever moves down, so this works in
+  // place and never reallocates (outflow removal, the departed layer's pruning).
+  void keep_where(std::span<const std::uint8_t> keep) {
+    std::size_t kept = 0;
+    for (const std::uint8_t k : keep) kept += k != 0 ? 1 : 0;
+    if (kept < keep.size()) {
+      for_each_field([&](auto& field) {
+        std::size_t w = 0;
+        for (std::size_t i = 0; i < keep.size(); ++i) {
+          if (keep[i] != 0) field[w++] = field[i];
+        }
+      });
+    }
+    resize(kept);
+  }
+
   // Appends a copy of particle i of `other`, every field.
   void push_back_from(const ParticleSet& other, std::size_t i) {
     std::apply([&](auto... member) { ((this->*member).push_back((other.*member)[i]), ...); },
