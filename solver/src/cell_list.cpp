@@ -368,27 +368,58 @@ void CellList<Dim>::sort_by_cell(ParticleSet<Dim>& particles) {
 }
 
 template <int Dim>
-bool CellList<Dim>::needs_rebuild(const ParticleSet<Dim>& particles) const {
+typename CellList<Dim>::Drift CellList<Dim>::drift(const ParticleSet<Dim>& particles,
+                                                   std::size_t n_anchored) const {
+  Drift out;
   const std::size_t n = particles.size();
-  if (n != n_ || particles.h.size() != n) return true;
-  double moved = 0.0;                                      // largest displacement since the build
-  double slack = std::numeric_limits<double>::infinity();  // smallest support((1+s)h0 - h)
+  if (n != n_ || particles.h.size() != n) return out;
+  const auto sn = static_cast<std::ptrdiff_t>(n);
+  const auto sa = static_cast<std::ptrdiff_t>(std::min(n_anchored, n));
+  const double inf = std::numeric_limits<double>::infinity();
+  // Pass 1: the bounding box of the displacements, the anchored particles' largest one and the
+  // slack. Min and max reductions are exact: the result does not depend on the thread count.
+  double lo0 = inf, lo1 = inf, lo2 = inf, hi0 = -inf, hi1 = -inf, hi2 = -inf;
+  double anchored = 0.0, slack = inf;
   bool bad = false;
-#pragma omp parallel for schedule(static) reduction(max                                      \
-                                                    : moved) reduction(min                   \
-                                                                       : slack) reduction(|| \
-                                                                                          : bad)
-  for (std::ptrdiff_t si = 0; si < static_cast<std::ptrdiff_t>(n); ++si) {
+#pragma omp parallel for schedule(static) reduction(min                     \
+                                                    : lo0, lo1, lo2, slack) \
+    reduction(max                                                           \
+              : hi0, hi1, hi2, anchored) reduction(||                       \
+                                                   : bad)
+  for (std::ptrdiff_t si = 0; si < sn; ++si) {
     const std::size_t i = std::size_t(si);
-    const double a = box_.separation(particles.x[i], x0_[i]).norm();
+    const Vec<Dim> d = box_.separation(particles.x[i], x0_[i]);
     const double b = support_ * ((1.0 + skin_) * h0_[i] - particles.h[i]);
-    bad = bad || !std::isfinite(a) || !std::isfinite(b);
-    moved = std::max(moved, a);
+    bad = bad || !std::isfinite(d.squaredNorm()) || !std::isfinite(b);
+    lo0 = std::min(lo0, d[0]);
+    hi0 = std::max(hi0, d[0]);
+    if constexpr (Dim > 1) {
+      lo1 = std::min(lo1, d[1]);
+      hi1 = std::max(hi1, d[1]);
+    }
+    if constexpr (Dim > 2) {
+      lo2 = std::min(lo2, d[2]);
+      hi2 = std::max(hi2, d[2]);
+    }
+    if (si < sa) anchored = std::max(anchored, d.norm());
     slack = std::min(slack, b);
   }
-  if (bad) return true;
-  // Criterion (*) of cell_list.hpp, with a relative safety margin against round-off.
-  return 2.0 * moved > slack - 1e-12 * std::abs(slack);
+  if (bad) return out;
+  Vec<Dim> c;
+  const double lo[3] = {lo0, lo1, lo2}, hi[3] = {hi0, hi1, hi2};
+  for (int k = 0; k < Dim; ++k) c[k] = n > 0 ? 0.5 * (lo[k] + hi[k]) : 0.0;
+  // Pass 2: the largest distance from the midrange.
+  double spread = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : spread)
+  for (std::ptrdiff_t si = 0; si < sn; ++si) {
+    const std::size_t i = std::size_t(si);
+    spread = std::max(spread, (box_.separation(particles.x[i], x0_[i]) - c).norm());
+  }
+  out.spread = spread;
+  out.anchored = anchored;
+  out.slack = slack;
+  out.valid = true;
+  return out;
 }
 
 template class CellList<1>;

@@ -110,7 +110,7 @@ std::optional<InvalidParticle> find_invalid_particle(const ParticleSet<Dim>& p, 
 }
 
 // True if every field of every real particle passes its rule: one branch-free pass per field
-// (the check runs twice a step, so it must cost little next to the kernel sums); only a failure
+// (the check runs once a step, so it must cost little next to the kernel sums); only a failure
 // goes on to find_invalid_particle for the particle, field and value. NaN fails every
 // comparison, so `v > 0` rejects it, and `v - v == 0` rejects NaN and infinities.
 template <int Dim>

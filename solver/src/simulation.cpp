@@ -47,6 +47,9 @@ Simulation<Dim>::Simulation(ParticleSet<Dim> particles, BoundarySpec<Dim> bounda
   if (!(options_.skin >= 0)) throw std::invalid_argument("simulation: skin must be >= 0");
   open_blocks(0.0, 0);
   initialise_switches(particles_, n_real_, scheme_);
+  // A bad value must be reported with its particle, not as a failure of the neighbour search.
+  // Within a run, step() checks at its end everything the next drift and evaluation read.
+  check_finite_and_positive(particles_, n_real_, state_.step, state_.time);
   StepReport report;
   evaluate(0.0, report);
   initial_ = totals();
@@ -74,6 +77,7 @@ Simulation<Dim>::Simulation(ParticleSet<Dim> particles, BoundarySpec<Dim> bounda
   eval_time_ = state_.time;
   for (int k = 0; k < Dim; ++k) impulse_[k] = state_.boundary_impulse[k];
   force_rebuild_ = true;
+  check_finite_and_positive(particles_, n_real_, state_.step, state_.time);
 }
 
 template <int Dim>
@@ -115,7 +119,8 @@ bool Simulation<Dim>::blocks_in_place() const {
 
 template <int Dim>
 void Simulation<Dim>::make_boundary_blocks(StepReport& report) {
-  // Ghosts reach as far as the lists do, so none is missing until the next rebuild.
+  // Images of every parent within the lists' reach of a boundary: none is missing until a parent
+  // has moved by the slack (the rebuild rule in evaluate()).
   const double reach = support_ * (1.0 + options_.skin) * largest_h(particles_, n_real_);
   report.ghosts = 0;
   if (spec_.extended()) {
@@ -188,7 +193,6 @@ void Simulation<Dim>::rebuild(StepReport& report) {
   make_boundary_blocks(report);
   cells_.build(particles_, box);
   cells_.neighbours(list_);
-  x_at_build_.assign(particles_.x.begin(), particles_.x.end());
   h_at_build_.assign(particles_.h.begin(), particles_.h.end());
   force_rebuild_ = false;
   report.rebuilt = true;
@@ -203,8 +207,20 @@ void Simulation<Dim>::transfer(StepReport& report) {
     buffer_->set_time(state_.time);
     due = buffer_->row_ready();
   }
+  // Removals wait for a rebuild the lists need anyway. Each one erases the boundary blocks and
+  // so costs a rebuild, and the flow through the wind tunnel's exit crosses the deletion plane on
+  // nearly every step (at 1/60, t = 1: 0.86 removals per step, against 0.43 rebuilds the skin
+  // asks for). A real particle waiting beyond the plane moves on as it would as a departed ghost,
+  // inside the layer: the wait ends once it is a kernel radius beyond. The prediction reads only
+  // what the evaluations since the last rebuild measured, so a restart repeats it.
+  const bool rebuild_expected = force_rebuild_
+                                || 2.0 * (drift_spread_ + drift_growth_) > drift_slack_
+                                || drift_anchored_ + drift_anchored_growth_ > drift_slack_;
   for (const auto& o : outflows_) {
-    for (std::size_t i = 0; i < n_real_ && !due; ++i) due = o.is_beyond(particles_.x[i]);
+    for (std::size_t i = 0; i < n_real_ && !due; ++i) {
+      const double e = o.beyond_by(particles_.x[i]);
+      due = e > 0.0 && (rebuild_expected || e > support_ * particles_.h[i]);
+    }
   }
   if (!due) return;
   BoundaryFlux<Dim> in, out;
@@ -271,24 +287,40 @@ double Simulation<Dim>::boundary_power(const std::vector<Vec<Dim>>* velocities) 
 template <int Dim>
 void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
   const Box<Dim>& box = spec_.walls.box;
-  // A bad value must be reported with its particle, not as a failure of the neighbour search.
-  check_finite_and_positive(particles_, n_real_, state_.step, state_.time);
   if (!force_rebuild_ && blocks_in_place()) {
     update_boundary_blocks();  // ghosts follow their parents' drift, the buffer its clock
   }
-  if (force_rebuild_ || !blocks_in_place() || cells_.needs_rebuild(particles_)) {
+  // The lists hold while criterion (*) of cell_list.hpp does: relative motion within the skin.
+  // The boundary images are another matter: a wall ghost, an outflow copy exists only for a
+  // parent that was within `reach` of its boundary at the build (make_boundary_blocks), and the
+  // image a parent would have now is not in the set to be measured. Such a missing image is at
+  // least the parent's distance from the boundary away from any fluid particle, and that
+  // distance fell by at most |d| since the build: the images are complete while every parent
+  // moved by no more than the slack itself (Drift::anchored; the parents are everything before
+  // the box-wall ghosts).
+  const bool images = box_offset_ < particles_.size() || spec_.extended();
+  typename CellList<Dim>::Drift drift;
+  if (!force_rebuild_ && blocks_in_place()) drift = cells_.drift(particles_, box_offset_);
+  if (force_rebuild_ || !blocks_in_place() || !drift.lists_hold()
+      || (images && !(drift.anchored <= drift.slack))) {
     rebuild(report);
+    drift.spread = 0.0;
+    drift_spread_ = drift_growth_ = drift_anchored_ = drift_anchored_growth_ = 0.0;
+    drift_slack_ = std::numeric_limits<double>::infinity();
+  } else {
+    drift_growth_ = drift.spread - drift_spread_;
+    drift_spread_ = drift.spread;
+    drift_anchored_growth_ = images ? drift.anchored - drift_anchored_ : 0.0;
+    drift_anchored_ = images ? drift.anchored : 0.0;
+    drift_slack_ = drift.slack;
   }
 
-  // The lists are complete within support (1 + skin) h0_i - 2 max|x - x0| of particle i.
+  // The lists are complete within support (1 + skin) h0_i - 2 max|d - c| of particle i (the
+  // proof of (*), with c the midrange of the displacements).
   auto fill_reach = [&] {
-    double moved = 0.0;
-    for (std::size_t i = 0; i < particles_.size(); ++i) {
-      moved = std::max(moved, box.separation(particles_.x[i], x_at_build_[i]).norm());
-    }
     reach_.resize(n_real_);
     for (std::size_t i = 0; i < n_real_; ++i) {
-      reach_[i] = support_ * (1.0 + options_.skin) * h_at_build_[i] - 2.0 * moved;
+      reach_[i] = support_ * (1.0 + options_.skin) * h_at_build_[i] - 2.0 * drift.spread;
     }
   };
   fill_reach();
@@ -309,10 +341,10 @@ void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
     make_boundary_blocks(report);
     cells_.build(particles_, box);
     cells_.neighbours(list_);
-    x_at_build_.assign(particles_.x.begin(), particles_.x.end());
     h_at_build_.assign(particles_.h.begin(), particles_.h.end());
     ++rebuilds_;
     ++report.density_retries;
+    drift.spread = 0.0;
     fill_reach();
     density_options.only = redo;
     density = compute_density(particles_, n_real_, list_, reach_, box, scheme_, density_work_,
@@ -472,6 +504,7 @@ ConservationErrors<Dim> Simulation<Dim>::remap(ParticleSet<Dim> particles) {
   remap_drift_.energy += std::abs(change.energy);
   for (int k = 0; k < Dim; ++k) remap_drift_.momentum[k] += std::abs(change.momentum[k]);
   ++remaps_;
+  check_finite_and_positive(particles_, n_real_, state_.step, state_.time);
   StepReport report;
   evaluate(0.0, report);
   return change;

@@ -285,6 +285,45 @@ TEST(CellList, SkinListsKeepEveryNeighbourUntilHalfTheSkinIsUsed) {
   EXPECT_TRUE(cells.needs_rebuild(p));
 }
 
+// Only relative motion uses up the skin (criterion (*) with c the midrange of the
+// displacements): a stream carrying every particle along by three times half the skin keeps the
+// lists, and they still hold every neighbour; two halves moving apart by more than the skin do not.
+TEST(CellList, ACommonDriftKeepsTheListsAndRelativeMotionDoesNot) {
+  const double support = 2.0, skin = 0.2, h = 0.03;
+  const Vec<2> lo = Vec<2>::Zero(), hi(2.0, 1.0);
+  const Box<2> box = make_box<2>(lo, hi, {false, false});
+  auto p = random_particles<2>(1500, lo, hi, h, 1.0, 31);
+  CellList<2> cells(support, skin);
+  cells.build(p, box);
+  const NeighbourList list = cells.neighbours();
+  const double half_skin = 0.5 * skin * support * h;
+  const ParticleSet<2> start = p;
+  std::mt19937_64 rng(32);
+  std::normal_distribution<double> g(0.0, 1.0);
+  // A common drift of 3 half skins along x, and each particle 0.45 half skins off it.
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.x[i] = start.x[i] + Vec<2>(3.0 * half_skin, 0.0)
+             + 0.45 * half_skin * Vec<2>(g(rng), g(rng)).normalized();
+  }
+  const auto drift = cells.drift(p, 10);
+  EXPECT_FALSE(cells.needs_rebuild(p));
+  EXPECT_LE(drift.spread, 0.9 * half_skin);
+  EXPECT_GE(drift.anchored, 2.5 * half_skin) << "the plain displacement of the first 10";
+  EXPECT_TRUE(contains_all(list, brute_force_neighbours(p, box, support)));
+  // The left half stays and the right half moves: apart by 2.1 half skins (the skin distance
+  // is 2) the lists must go, by 1.9 they hold.
+  const auto split = [&](double apart) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      p.x[i] = start.x[i] + (start.x[i][0] > 1.0 ? Vec<2>(apart * half_skin, 0.0) : Vec<2>::Zero());
+    }
+  };
+  split(2.1);
+  EXPECT_TRUE(cells.needs_rebuild(p));
+  split(1.9);
+  EXPECT_FALSE(cells.needs_rebuild(p));
+  EXPECT_TRUE(contains_all(list, brute_force_neighbours(p, box, support)));
+}
+
 TEST(CellList, SkinWithVariableAndGrowingH) {
   const double support = 2.0, skin = 0.25, h0 = 0.015;
   const Vec<2> lo = Vec<2>::Zero(), hi = Vec<2>::Ones();

@@ -1,6 +1,7 @@
 // The full density -> equation of state -> switches -> forces pipeline on periodic particle sets:
 // total momentum and total energy rates vanish to round-off; a uniform state at rest stays at rest.
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -19,13 +20,15 @@ namespace {
 using namespace shockbench::solver::testing;
 
 template <typename K, int Dim>
-void run_pipeline(ParticleSet<Dim>& p, const Box<Dim>& box, const Scheme& s) {
+void run_pipeline(ParticleSet<Dim>& p, const Box<Dim>& box, const Scheme& s,
+                  PairSweep sweep = PairSweep::automatic) {
   DensityWorkspace<Dim> density_work;
   density_until_complete<K, Dim>(p, p.size(), box, s, 1.25 * K::support, density_work);
   apply_equation_of_state(p, IdealGas{s.gamma}, 0, p.size());
   update_switches(p, p.size(), 0.0, s);
   const NeighbourList list = brute_force_neighbours(p, box, K::support);
   ForceWorkspace<Dim> force_work;
+  force_work.sweep = sweep;
   force_loop<K, Dim>(p, p.size(), list, box, s, force_work);
 }
 
@@ -78,11 +81,17 @@ void check_conservation(int n) {
               p.h[i] *= 0.9 + 0.2 * unit(rng);
               p.alpha[i] = s.alpha_min + (s.alpha_max - s.alpha_min) * unit(rng);
             }
-            run_pipeline<K, Dim>(p, box, s);
-            const Totals t = totals(p);
-            // Each pair is summed once from each side; the sums carry ~N_ngb ulps.
-            ASSERT_LE(t.momentum_error, 1e-14) << Dim << "D " << label(s);
-            ASSERT_LE(t.energy_error, 1e-13) << Dim << "D " << label(s);
+            for (PairSweep sweep : {PairSweep::gather, PairSweep::symmetric}) {
+              ParticleSet<Dim> q = p;
+              run_pipeline<K, Dim>(q, box, s, sweep);
+              const Totals t = totals(q);
+              const std::string name = std::to_string(Dim) + "D " + label(s)
+                                       + (sweep == PairSweep::gather ? " gather" : " symmetric");
+              // Each pair is summed once from each side (or once for both); the sums carry
+              // ~N_ngb ulps.
+              ASSERT_LE(t.momentum_error, 1e-14) << name;
+              ASSERT_LE(t.energy_error, 1e-13) << name;
+            }
           }
         }
       }
@@ -148,6 +157,76 @@ TEST(Forces, GhostsActAsNeighboursOnlyAndDispatchMatchesTemplatedLoop) {
       ASSERT_EQ(p.dudt[i], -99.0) << "ghost " << i << " must not be written";
     }
   }
+}
+
+// The symmetric sweep (each pair once, both sides) against the gather (each pair from each
+// side), for every pair formulation, in 2D and 3D, with a third of the set as ghosts (neighbours
+// only, never written): the same accelerations and heating rates to round-off, and the same
+// signal speeds bit for bit (c_i + c_j - beta min(w, 0) is symmetric and exact).
+template <int Dim>
+void check_sweeps_agree(int n) {
+  using K = Kernel<CubicSpline, Dim>;
+  const Box<Dim> box = unit_box<Dim>(true);
+  std::size_t cases = 0;
+  for (auto kernel : {PairKernel::own, PairKernel::kernel_average, PairKernel::mean_h}) {
+    for (auto momentum : {MomentumForm::grad_h, MomentumForm::monaghan92}) {
+      for (auto viscosity : {ViscosityForm::alpha_beta, ViscosityForm::signal_velocity}) {
+        for (bool conductivity : {false, true}) {
+          Scheme s;
+          s.pair_kernel = kernel;
+          s.smoothing =
+              kernel == PairKernel::own ? SmoothingMode::adaptive : SmoothingMode::stepwise;
+          s.momentum = momentum;
+          s.viscosity = viscosity;
+          s.viscosity_switch = ViscositySwitch::morris_monaghan;
+          s.conductivity = conductivity;
+          ParticleSet<Dim> p = jittered<Dim>(n, s.eta, 0.3, 0.2, 0.8, 2000 + Dim);
+          std::mt19937_64 rng(9);
+          std::uniform_real_distribution<double> unit(0.0, 1.0);
+          for (std::size_t i = 0; i < p.size(); ++i) {
+            p.h[i] *= 0.9 + 0.2 * unit(rng);
+            p.alpha[i] = s.alpha_min + (s.alpha_max - s.alpha_min) * unit(rng);
+          }
+          run_pipeline<K, Dim>(p, box, s, PairSweep::gather);
+          const NeighbourList list = brute_force_neighbours(p, box, K::support);
+          const std::size_t n_active = 2 * p.size() / 3;
+          ParticleSet<Dim> g = p, y = p;
+          for (std::size_t i = n_active; i < p.size(); ++i) g.dudt[i] = y.dudt[i] = -99.0;
+          ForceWorkspace<Dim> wg, wy;
+          wg.sweep = PairSweep::gather;
+          wy.sweep = PairSweep::symmetric;
+          force_loop<K, Dim>(g, n_active, list, box, s, wg);
+          force_loop<K, Dim>(y, n_active, list, box, s, wy);
+          double a_scale = 0.0, du_scale = 0.0;
+          for (std::size_t i = 0; i < n_active; ++i) {
+            a_scale = std::max(a_scale, g.a[i].norm());
+            du_scale = std::max(du_scale, std::abs(g.dudt[i]));
+          }
+          const std::string name =
+              std::to_string(Dim) + "D " + label(s) + " pair kernel " + std::to_string(int(kernel));
+          for (std::size_t i = 0; i < p.size(); ++i) {
+            if (i < n_active) {
+              ASSERT_LE((y.a[i] - g.a[i]).norm(), 1e-13 * a_scale) << name << " particle " << i;
+              ASSERT_LE(std::abs(y.dudt[i] - g.dudt[i]), 1e-13 * du_scale)
+                  << name << " particle " << i;
+              ASSERT_EQ(wy.v_sig[i], wg.v_sig[i]) << name << " particle " << i;
+            } else {
+              ASSERT_EQ(y.dudt[i], -99.0) << name << ": ghost " << i << " must not be written";
+            }
+          }
+          ++cases;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(cases, 24u);
+}
+
+TEST(Forces, SymmetricSweepAgreesWithTheGather2D) {
+  check_sweeps_agree<2>(12);
+}
+TEST(Forces, SymmetricSweepAgreesWithTheGather3D) {
+  check_sweeps_agree<3>(7);
 }
 
 }  // namespace

@@ -287,10 +287,19 @@ TEST(SimulationOpen, SupersonicChannelStaysUniformWithConstantCount) {
     const std::size_t n0 = c.particles.size(), row = c.row;
     Simulation<2> sim(std::move(c.particles), c.spec, standard_scheme(), options);
     std::size_t lo = n0, hi = n0;
-    sim.run_until(0.5, [&](const StepReport&) {
+    // How far beyond the deletion plane a real particle waits for its removal, in kernel radii
+    // less the step's own drift (the wait ends at the start of the step after it passes one).
+    double waited = 0.0;
+    const double exit_plane = c.spec.outflows[0].face + c.spec.outflows[0].margin;
+    sim.run_until(0.5, [&](const StepReport& r) {
       lo = std::min(lo, sim.n_real());
       hi = std::max(hi, sim.n_real());
+      for (std::size_t i = 0; i < sim.n_real(); ++i) {
+        const double beyond = sim.particles().x[i][0] - exit_plane - state.speed * r.dt;
+        waited = std::max(waited, beyond / (CubicSpline::support * sim.particles().h[i]));
+      }
     });
+    EXPECT_LE(waited, 1.0) << name;
     // Everything initially there has left (3 x 0.5 > 1 + margin) and been replaced.
     EXPECT_GT(sim.particles_joined(), n0) << name;
     EXPECT_LE(hi - lo, row) << name << ": count between " << lo << " and " << hi;

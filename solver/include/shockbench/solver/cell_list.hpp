@@ -31,16 +31,22 @@
 // The lists describe the particles as they were at the last build.
 //
 // Verlet skin. With skin s > 0 the lists hold every pair within (1 + s) times the interaction
-// radius at the last build. They still contain every true neighbour (radius support*max(h_i,
-// h_j), current positions and h) as long as
-//     2 * max_i |x_i - x0_i|  <=  min_i support * ((1 + s) * h0_i - h_i)        (*)
-// where x0, h0 are the positions and smoothing lengths at the last build and |x_i - x0_i| is a
-// minimum-image distance. Proof: for a true neighbour pair with h_i >= h_j,
-//     |x0_i - x0_j| <= |x_i - x_j| + 2 max|x - x0| < support h_i + support((1+s) h0_i - h_i)
+// radius at the last build. With d_i = x_i - x0_i the displacement since the build (minimum
+// image) and c ANY common vector, they still contain every true neighbour (radius
+// support*max(h_i, h_j), current positions and h) as long as
+//     2 * max_i |d_i - c|  <=  min_i support * ((1 + s) * h0_i - h_i)        (*)
+// where x0, h0 are the positions and smoothing lengths at the last build. Proof: for a true
+// neighbour pair with h_i >= h_j,
+//     |x0_i - x0_j| <= |x_i - x_j| + |d_i - c| + |d_j - c| < support h_i + support((1+s) h0_i -
+//     h_i)
 //                   = (1+s) support h0_i <= (1+s) support max(h0_i, h0_j).
-// For unchanged h, (*) reads "no particle has moved more than half the skin distance
-// s * support * h0_min". needs_rebuild() returns true exactly when (*) fails (with a relative
-// safety margin of 1e-12), or when the number of particles changed.
+// Only relative motion uses up the skin. drift() takes c = the midrange of the displacements
+// (per component), so a stream that carries the whole set along (the wind tunnel's inflow at
+// u = 3, the stagnant gas behind its bow shock at u ~ 0) uses half the skin it would with c = 0:
+// the lists last about twice as many steps. For unchanged h and c = 0, (*) reads "no particle has
+// moved more than half the skin distance s * support * h0_min". needs_rebuild() returns true
+// exactly when (*) fails (with a relative safety margin of 1e-12), or when the number of
+// particles changed.
 //
 // Determinism: the grid, the binning and the order of the neighbours within each row depend only
 // on the particles and the box, never on the number of OpenMP threads (restarts are bit for bit).
@@ -49,6 +55,7 @@
 // Lengths are in the particles' units; support and skin are dimensionless.
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -95,9 +102,24 @@ class CellList {
     return out;
   }
 
+  // How the particles moved since the last build: the two sides of criterion (*), and the
+  // largest plain displacement |d_i| of the first `n_anchored` particles (for a caller whose
+  // boundary images were made from those particles' positions at the build: see simulation.cpp).
+  struct Drift {
+    double spread = 0.0;    // max_i |d_i - c|, c the midrange of the d_i
+    double anchored = 0.0;  // max_{i < n_anchored} |d_i|
+    double slack = 0.0;     // min_i support ((1 + s) h0_i - h_i)
+    bool valid = false;     // the set of the last build, every d_i and slack finite
+    // (*) holds, with a relative safety margin of 1e-12 against round-off.
+    bool lists_hold() const { return valid && 2.0 * spread <= slack - 1e-12 * std::abs(slack); }
+  };
+  Drift drift(const ParticleSet<Dim>& particles, std::size_t n_anchored = 0) const;
+
   // True when the lists of the last build may miss a true neighbour of the current particles:
   // criterion (*) above fails, or the number of particles changed.
-  bool needs_rebuild(const ParticleSet<Dim>& particles) const;
+  bool needs_rebuild(const ParticleSet<Dim>& particles) const {
+    return !drift(particles).lists_hold();
+  }
 
   double support() const { return support_; }
   double skin() const { return skin_; }

@@ -116,21 +116,7 @@ DensityReport density_loop(ParticleSet<Dim>& particles, std::size_t n_active,
         particles.curl_v[i] = sums.curl_v(1.0);
         continue;
       }
-      const Vec<Dim> xi = x[i];
-      const Vec<Dim> vi = v[i];
-      cache.reserve(neighbours.size());
-      NeighbourCacheWriter<Dim> out(cache);
-      const double reach2 = reach_i * reach_i;
-      for (std::uint32_t j : neighbours) {
-        const Vec<Dim> d = separation(xi, x[j]);
-        const double r2 = d.squaredNorm();
-        if (!(r2 < reach2)) continue;
-        const double r = std::sqrt(r2);
-        const double r_inv = r > 0.0 ? 1.0 / r : 0.0;
-        const Vec<Dim> dv = vi - v[j];
-        out.push(r, m[j], dv.dot(d) * r_inv, cross_components<Dim>(dv, d * r_inv));
-      }
-      out.finish();
+      cache.fill(x[i], v[i], neighbours, x, v, m, reach_i * reach_i, separation);
 
       SmoothingSolution<Dim> sol;
       if (adaptive) {

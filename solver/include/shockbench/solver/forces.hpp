@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <stdexcept>
 #include <vector>
@@ -31,12 +32,21 @@ namespace shockbench::solver {
 template <int Dim>
 struct PairBuffer;
 
+// How the force pass visits the pairs. gather: every active particle sums over its own list
+// (OpenMP over particles, no write to another particle: the result does not depend on the
+// thread count). symmetric: one thread visits each pair once, from its lower index, and adds to
+// both sides: half the neighbour loads and pair evaluations (0.6x the pass's time on the wind
+// tunnel, perf/loops). automatic: symmetric at one thread, else gather. The two agree to
+// round-off (forces_test).
+enum class PairSweep { automatic, gather, symmetric };
+
 // Scratch of the force pass, reused between calls.
 template <int Dim>
 struct ForceWorkspace {
   std::vector<ForceSource<Dim>> source;  // every particle, rebuilt each call
   std::vector<double> v_sig;             // per active particle (time_step input)
   std::vector<PairBuffer<Dim>> buffers;  // one per thread
+  PairSweep sweep = PairSweep::automatic;
 };
 
 // Calls f.template operator()<Formulation<...>>() for the scheme's momentum form, viscosity form,
@@ -127,12 +137,15 @@ struct PairBuffer {
     count
   };
   std::vector<double> storage;
+  std::vector<std::uint32_t> index, partner;  // the symmetric sweep's row half and pair partners
   std::size_t capacity = 0;
 
   void reserve(std::size_t n) {
     if (n <= capacity) return;
     capacity = std::max<std::size_t>(64, 2 * n);
     storage.assign(static_cast<std::size_t>(count) * capacity, 0.0);
+    index.assign(capacity, 0);
+    partner.assign(capacity, 0);
   }
   double* field(int f) { return storage.data() + static_cast<std::size_t>(f) * capacity; }
 };
@@ -237,6 +250,132 @@ void force_gather(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourList
   }
 }
 
+// The symmetric sweep for one compile-time formulation, on one thread: particle i takes the
+// listed j > i (the lists are symmetric, so each pair comes once), collects the interacting ones
+// into the buffer as force_gather does, evaluates both sides in SIMD and adds j's side to j
+// (ghosts, j >= n_active, take nothing). a, du/dt and v_sig of the active particles are summed
+// into, in the order of the lower index: deterministic.
+template <typename K, typename Form, int Dim>
+void force_symmetric(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourList& list,
+                     const Box<Dim>& box, const PairCoefficients& coefficients,
+                     std::span<const ForceSource<Dim>> src, std::span<double> v_sig,
+                     PairBuffer<Dim>& buffer) {
+  using F = PairBuffer<Dim>;
+  const double support2 = K::support * K::support;
+  const MinimumImage<Dim> separation(box);
+  for (std::size_t i = 0; i < n_active; ++i) {
+    p.a[i] = Vec<Dim>::Zero();
+    p.dudt[i] = 0.0;
+    v_sig[i] = src[i].side.c;
+  }
+  for (std::size_t i = 0; i < n_active; ++i) {
+    const ForceSource<Dim>& a = src[i];
+    const auto neighbours = list.of(i);
+    buffer.reserve(neighbours.size());
+    // The upper half of the row, by index alone (no neighbour data read for the lower half).
+    std::uint32_t* const upper = buffer.index.data();
+    std::size_t n_upper = 0;
+    for (std::uint32_t j : neighbours) {
+      upper[n_upper] = j;
+      n_upper += j > i ? 1 : 0;
+    }
+    double* dx[3] = {buffer.field(0), Dim > 1 ? buffer.field(1) : nullptr,
+                     Dim > 2 ? buffer.field(2) : nullptr};
+    double* const r2s = buffer.field(F::r2);
+    double* const vxs = buffer.field(F::vx);
+    double* const hs = buffer.field(F::h);
+    double* const h_invs = buffer.field(F::h_inv);
+    double* const gns = buffer.field(F::grad_norm);
+    double* const ms = buffer.field(F::m);
+    double* const rhos = buffer.field(F::rho);
+    double* const cs = buffer.field(F::c);
+    double* const pts = buffer.field(F::pressure_term);
+    double* const vss = buffer.field(F::visc_scale);
+    double* const ps = buffer.field(F::p);
+    double* const us = buffer.field(F::u);
+    std::uint32_t* const js = buffer.partner.data();
+    // Branch-free compaction, as in force_gather.
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < n_upper; ++k) {
+      const std::uint32_t j = upper[k];
+      const ForceSource<Dim>& b = src[j];
+      const Vec<Dim> x_ab = separation(a.x, b.x);
+      const double r2 = x_ab.squaredNorm();
+      const double h_max = std::max(a.side.h, b.side.h);
+      const bool interacts = (r2 < support2 * h_max * h_max) & (r2 != 0.0);
+      for (int d = 0; d < Dim; ++d) dx[d][n] = x_ab[d];
+      r2s[n] = r2;
+      vxs[n] = (a.v - b.v).dot(x_ab);
+      hs[n] = b.side.h;
+      h_invs[n] = b.side.h_inv;
+      gns[n] = b.side.grad_norm;
+      ms[n] = b.side.m;
+      rhos[n] = b.side.rho;
+      cs[n] = b.side.c;
+      pts[n] = b.side.pressure_term;
+      vss[n] = b.side.visc_scale;
+      if constexpr (Form::conduction) {
+        ps[n] = b.side.p;
+        us[n] = b.side.u;
+      }
+      js[n] = j;
+      n += interacts ? 1 : 0;
+    }
+    const std::size_t n_pairs = n;
+    // The pair results of j's side go back into the buffer (radial into r2, du_b into vx, v_sig
+    // into h: each slot is read before it is written).
+    const PairSide sa = a.side;
+    double a0 = 0.0, a1 = 0.0, a2 = 0.0, du_dt = 0.0, v_max = 0.0;
+    const double* d0 = dx[0];
+    const double* d1 = Dim > 1 ? dx[1] : dx[0];
+    const double* d2 = Dim > 2 ? dx[2] : dx[0];
+#pragma omp simd reduction(+ : a0, a1, a2, du_dt) reduction(max : v_max)
+    for (std::size_t k = 0; k < n; ++k) {
+      PairSide sb;
+      sb.h = hs[k];
+      sb.h_inv = h_invs[k];
+      sb.grad_norm = gns[k];
+      sb.m = ms[k];
+      sb.rho = rhos[k];
+      sb.c = cs[k];
+      sb.pressure_term = pts[k];
+      sb.visc_scale = vss[k];
+      if constexpr (Form::conduction) {
+        sb.p = ps[k];
+        sb.u = us[k];
+      }
+      const PairBoth s = pair_interaction_both<K, Form>(sa, sb, r2s[k], vxs[k], coefficients);
+      const double radial_a = sb.m * s.radial;
+      a0 -= radial_a * d0[k];
+      if constexpr (Dim > 1) a1 -= radial_a * d1[k];
+      if constexpr (Dim > 2) a2 -= radial_a * d2[k];
+      du_dt += sb.m * s.du_a;
+      v_max = std::max(v_max, s.v_sig);
+      r2s[k] = sa.m * s.radial;
+      vxs[k] = sa.m * s.du_b;
+      hs[k] = s.v_sig;
+    }
+    for (std::size_t k = 0; k < n_pairs; ++k) {
+      const std::uint32_t j = js[k];
+      if (j >= n_active) continue;
+      Vec<Dim> x_ab;
+      x_ab[0] = d0[k];
+      if constexpr (Dim > 1) x_ab[1] = d1[k];
+      if constexpr (Dim > 2) x_ab[2] = d2[k];
+      p.a[j] += r2s[k] * x_ab;
+      p.dudt[j] += vxs[k];
+      v_sig[j] = std::max(v_sig[j], hs[k]);
+    }
+    Vec<Dim> acc;
+    acc[0] = a0;
+    if constexpr (Dim > 1) acc[1] = a1;
+    if constexpr (Dim > 2) acc[2] = a2;
+    p.a[i] += acc;
+    p.dudt[i] += du_dt;
+    v_sig[i] = std::max(v_sig[i], v_max);
+  }
+}
+
 template <typename K, int Dim>
 void force_loop(ParticleSet<Dim>& particles, std::size_t n_active, const NeighbourList& list,
                 const Box<Dim>& box, const Scheme& scheme, ForceWorkspace<Dim>& work) {
@@ -246,10 +385,19 @@ void force_loop(ParticleSet<Dim>& particles, std::size_t n_active, const Neighbo
   prepare_force_sources<K, Dim>(particles, scheme, work.source);
   work.v_sig.resize(n_active);
   const PairCoefficients coefficients = PairCoefficients::from(scheme);
+  const bool symmetric = work.sweep == PairSweep::symmetric
+                         || (work.sweep == PairSweep::automatic && omp_get_max_threads() == 1);
   with_formulation(scheme, [&]<typename Form>() {
-    force_gather<K, Form, Dim>(particles, n_active, list, box, coefficients,
-                               std::span<const ForceSource<Dim>>(work.source), work.v_sig,
-                               work.buffers);
+    if (symmetric) {
+      work.buffers.resize(std::max<std::size_t>(work.buffers.size(), 1));
+      force_symmetric<K, Form, Dim>(particles, n_active, list, box, coefficients,
+                                    std::span<const ForceSource<Dim>>(work.source), work.v_sig,
+                                    work.buffers[0]);
+    } else {
+      force_gather<K, Form, Dim>(particles, n_active, list, box, coefficients,
+                                 std::span<const ForceSource<Dim>>(work.source), work.v_sig,
+                                 work.buffers);
+    }
   });
 }
 

@@ -72,58 +72,107 @@ struct PairScalars {
   double v_sig;  // pairwise signal speed (time step)
 };
 
-// The pair interaction in scalars only (so a loop over neighbours can be vectorised): r2 =
-// |x_ab|^2 > 0 and vx = v_ab . x_ab, with x_ab = x_a - x_b and v_ab = v_a - v_b.
+// What both sides of a pair share: the kernel gradients, w = v_ab . x_hat_ab (the same number
+// from either side), 1/r and the viscous Pi_ab (times s_bar).
+struct PairCore {
+  double dW_a, dW_b, dW_bar, w, r_inv, pi;
+};
+
 template <typename K, typename Form>
-inline PairScalars pair_interaction(const PairSide& a, const PairSide& b, double r2, double vx,
-                                    const PairCoefficients& c) {
+inline PairCore pair_core(const PairSide& a, const PairSide& b, double r2, double vx,
+                          const PairCoefficients& c) {
+  PairCore out;
   const double r = std::sqrt(r2);
-  const double r_inv = 1.0 / r;
-  double dW_a, dW_b, dW_bar;
+  out.r_inv = 1.0 / r;
   if constexpr (Form::mean_h) {
     // sigma / h_ij^(d+1) f'(r / h_ij) = [sigma / h_a^d] (h_a / h_ij)^d / h_ij, from side a's
     // grad_norm = sigma / h_a^(d+1) (no pow per pair).
     const double h_ij_inv = 2.0 / (a.h + b.h);
     const double scale = a.grad_norm * a.h;
     const double ratio = a.h * h_ij_inv;
-    dW_bar = scale * K::h_power(ratio) * h_ij_inv * K::df(r * h_ij_inv);
-    dW_a = dW_bar;
-    dW_b = dW_bar;
+    out.dW_bar = scale * K::h_power(ratio) * h_ij_inv * K::df(r * h_ij_inv);
+    out.dW_a = out.dW_bar;
+    out.dW_b = out.dW_bar;
   } else {
-    dW_a = a.grad_norm * K::df(r * a.h_inv);
-    dW_b = b.grad_norm * K::df(r * b.h_inv);
-    dW_bar = 0.5 * (dW_a + dW_b);
+    out.dW_a = a.grad_norm * K::df(r * a.h_inv);
+    out.dW_b = b.grad_norm * K::df(r * b.h_inv);
+    out.dW_bar = 0.5 * (out.dW_a + out.dW_b);
   }
-  const double w = vx * r_inv;
+  out.w = vx * out.r_inv;
   const double rho_bar = 0.5 * (a.rho + b.rho);
   const double s_bar = 0.5 * (a.visc_scale + b.visc_scale);
-
   double pi;
   if constexpr (Form::viscosity == ViscosityForm::alpha_beta) {
     pi = alpha_beta_viscosity(vx, r2, 0.5 * (a.h + b.h), 0.5 * (a.c + b.c), rho_bar, c.alpha,
                               c.beta, c.epsilon);
   } else {
-    pi = signal_velocity_viscosity(w, a.c, b.c, rho_bar, c.alpha, c.beta);
+    pi = signal_velocity_viscosity(out.w, a.c, b.c, rho_bar, c.alpha, c.beta);
   }
-  pi *= s_bar;
+  out.pi = pi * s_bar;
+  return out;
+}
 
-  double force;  // radial magnitude: dv_a/dt = -m_b force x_hat
-  double work;   // du_a/dt = m_b work w
+// The pair's radial force magnitude (dv_a/dt = -m_b force x_hat) and side a's work rate per unit
+// m_b w (du_a/dt = m_b work w), both sides in one form.
+template <typename Form>
+inline double pair_force(const PairSide& a, const PairSide& b, const PairCore& k) {
+  double force;
   if constexpr (Form::momentum == MomentumForm::grad_h) {
-    force = a.pressure_term * dW_a + b.pressure_term * dW_b;
-    work = a.pressure_term * dW_a;
+    force = a.pressure_term * k.dW_a + b.pressure_term * k.dW_b;
   } else {
-    force = (a.pressure_term + b.pressure_term) * dW_bar;
-    work = a.pressure_term * dW_bar;
+    force = (a.pressure_term + b.pressure_term) * k.dW_bar;
   }
-  force += pi * dW_bar;
-  work += 0.5 * pi * dW_bar;
+  return force + k.pi * k.dW_bar;
+}
+template <typename Form>
+inline double pair_work(const PairSide& a, const PairCore& k, double dW_own) {
+  const double work = Form::momentum == MomentumForm::grad_h ? a.pressure_term * dW_own
+                                                             : a.pressure_term * k.dW_bar;
+  return work + 0.5 * k.pi * k.dW_bar;
+}
 
-  double du = b.m * work * w;
+// The pair interaction in scalars only (so a loop over neighbours can be vectorised): r2 =
+// |x_ab|^2 > 0 and vx = v_ab . x_ab, with x_ab = x_a - x_b and v_ab = v_a - v_b.
+template <typename K, typename Form>
+inline PairScalars pair_interaction(const PairSide& a, const PairSide& b, double r2, double vx,
+                                    const PairCoefficients& c) {
+  const PairCore k = pair_core<K, Form>(a, b, r2, vx, c);
+  const double force = pair_force<Form>(a, b, k);
+  double du = b.m * pair_work<Form>(a, k, k.dW_a) * k.w;
   if constexpr (Form::conduction) {
-    du += b.m * conductivity(a.p, b.p, rho_bar, c.alpha_u) * (a.u - b.u) * dW_bar;
+    const double rho_bar = 0.5 * (a.rho + b.rho);
+    du += b.m * conductivity(a.p, b.p, rho_bar, c.alpha_u) * (a.u - b.u) * k.dW_bar;
   }
-  return {b.m * force * r_inv, du, signal_speed(a.c, b.c, w, c.beta)};
+  return {b.m * force * k.r_inv, du, signal_speed(a.c, b.c, k.w, c.beta)};
+}
+
+// Both sides of a pair at once, for a loop that visits each pair once: dv_a/dt = -m_b radial
+// x_ab, dv_b/dt = +m_a radial x_ab, du_a/dt = m_b du_a, du_b/dt = m_a du_b. The same equations
+// as pair_interaction (which a gather evaluates from each side), so the two sweeps agree to
+// round-off.
+struct PairBoth {
+  double radial;  // force / r, without the mass
+  double du_a;    // per unit m_b
+  double du_b;    // per unit m_a
+  double v_sig;
+};
+
+template <typename K, typename Form>
+inline PairBoth pair_interaction_both(const PairSide& a, const PairSide& b, double r2, double vx,
+                                      const PairCoefficients& c) {
+  const PairCore k = pair_core<K, Form>(a, b, r2, vx, c);
+  PairBoth out;
+  out.radial = pair_force<Form>(a, b, k) * k.r_inv;
+  out.du_a = pair_work<Form>(a, k, k.dW_a) * k.w;
+  out.du_b = pair_work<Form>(b, k, k.dW_b) * k.w;
+  if constexpr (Form::conduction) {
+    const double rho_bar = 0.5 * (a.rho + b.rho);
+    const double heat = conductivity(a.p, b.p, rho_bar, c.alpha_u) * (a.u - b.u) * k.dW_bar;
+    out.du_a += heat;
+    out.du_b -= heat;
+  }
+  out.v_sig = signal_speed(a.c, b.c, k.w, c.beta);
+  return out;
 }
 
 template <int Dim>

@@ -133,6 +133,8 @@ class OutflowBoundary {
   double exit_plane() const { return exit_; }  // x_exit
   // True if x lies beyond the deletion plane (remove() would delete a real particle there).
   bool is_beyond(const Vec<Dim>& x) const { return beyond(x); }
+  // Signed distance of x beyond the deletion plane (> 0: beyond).
+  double beyond_by(const Vec<Dim>& x) const { return sign_ * (x[spec_.axis] - exit_); }
   std::size_t size() const { return parent_.size() + departed_.size(); }
   std::size_t offset() const { return offset_; }  // index of the first ghost
   std::span<const std::size_t> parents() const { return parent_; }

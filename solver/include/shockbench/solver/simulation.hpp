@@ -3,8 +3,10 @@
 // with a global time step. One force evaluation per step:
 //
 //   boundary crossings (wall reflection every step; periodic wrap at each rebuild)
-//   neighbour rebuild when a particle moved beyond the skin (or after an output: see below):
-//     sort the real particles by cell, make the wall ghosts, build the lists over all particles
+//   neighbour rebuild when the particles moved apart by more than the skin, or a parent of a
+//   boundary image moved by more than it (or after an output: see below): sort the real
+//   particles by cell every few rebuilds, make the wall ghosts, build the lists over all
+//   particles
 //   density pass (h solve) -> equation of state -> switches -> ghosts take their parents' fields
 //   force pass -> time step for the next step
 //
@@ -41,6 +43,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -192,9 +195,14 @@ class Simulation {
   double eval_time_ = 0.0;            // the time of the positions the evaluation sees
   std::size_t joined_ = 0, removed_ = 0;
   double corner_energy_ = 0.0;
-  std::vector<Vec<Dim>> x_at_build_;
   std::vector<double> h_at_build_, reach_;
   bool force_rebuild_ = true;
+  // The lists' drift at the last evaluation (CellList::Drift; 0 and infinity right after a
+  // rebuild) and its growth since the one before: transfer() predicts from them whether the
+  // next evaluation rebuilds.
+  double drift_spread_ = 0.0, drift_growth_ = 0.0;
+  double drift_anchored_ = 0.0, drift_anchored_growth_ = 0.0;
+  double drift_slack_ = std::numeric_limits<double>::infinity();
   // Sorting by cell keeps the loops' memory access local; particles move a fraction of h per
   // step, so a sort every kSortInterval steps keeps nearly all of that. The schedule depends
   // only on steps since a start or a sync point, both of which sort: restarts stay bit for bit.

@@ -14,7 +14,9 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include <shockbench/solver/vector.hpp>
@@ -54,6 +56,8 @@ struct NeighbourCache {
   std::vector<double> m;                                     // m_j
   std::vector<double> vr;                                    // v_ij . x_hat_ij (0 for r = 0)
   std::array<std::vector<double>, curl_components<Dim>> vc;  // (v_ij x x_hat_ij) components
+  // Scratch of fill(): x_ij and v_ij per candidate (r holds |x_ij|^2 until it is done).
+  std::array<std::vector<double>, Dim> dx, dv;
   std::size_t size = 0;
 
   void clear() { size = 0; }
@@ -66,6 +70,8 @@ struct NeighbourCache {
     m.resize(capacity);
     vr.resize(capacity);
     for (auto& c : vc) c.resize(capacity);
+    for (auto& c : dx) c.resize(capacity);
+    for (auto& c : dv) c.resize(capacity);
   }
   void push(double r_ij, double m_j, double vr_ij,
             const std::array<double, curl_components<Dim>>& vc_ij) {
@@ -80,31 +86,68 @@ struct NeighbourCache {
     for (int k = 0; k < curl_components<Dim>; ++k) vc[k][size] = vc_ij[k];
     ++size;
   }
-};
 
-// Fills a NeighbourCache through raw pointers (no capacity check: reserve() first).
-template <int Dim>
-struct NeighbourCacheWriter {
-  NeighbourCache<Dim>& cache;
-  double* r;
-  double* m;
-  double* vr;
-  std::array<double*, curl_components<Dim>> vc;
-  std::size_t size = 0;
-
-  explicit NeighbourCacheWriter(NeighbourCache<Dim>& c)
-      : cache(c), r(c.r.data()), m(c.m.data()), vr(c.vr.data()) {
-    for (int k = 0; k < curl_components<Dim>; ++k) vc[k] = c.vc[k].data();
+  // Fills the cache with the candidates j of particle i (position xi, velocity vi) closer than
+  // sqrt(reach2), in two passes. The first gathers x_ij, v_ij and m_j of every candidate (scalar:
+  // the neighbours lie scattered in memory) and keeps the ones within reach branch-free: every
+  // candidate is written at slot n, and n advances only for a kept one (about a quarter of a
+  // skin list falls outside its own particle's reach, in no predictable order). The second
+  // turns them into r, v_ij . x_hat and v_ij x x_hat over contiguous arrays, where the square
+  // roots and divisions vectorise.
+  template <typename Separation>
+  void fill(const Vec<Dim>& xi, const Vec<Dim>& vi, std::span<const std::uint32_t> candidates,
+            const Vec<Dim>* x, const Vec<Dim>* v, const double* mass, double reach2,
+            const Separation& separation) {
+    reserve(candidates.size());
+    double* const r2s = r.data();
+    double* const ms = m.data();
+    std::array<double*, Dim> d, w;
+    for (int k = 0; k < Dim; ++k) {
+      d[k] = dx[k].data();
+      w[k] = dv[k].data();
+    }
+    std::size_t n = 0;
+    for (std::uint32_t j : candidates) {
+      const Vec<Dim> x_ij = separation(xi, x[j]);
+      const Vec<Dim> v_ij = vi - v[j];
+      const double r2 = x_ij.squaredNorm();
+      for (int k = 0; k < Dim; ++k) {
+        d[k][n] = x_ij[k];
+        w[k][n] = v_ij[k];
+      }
+      r2s[n] = r2;
+      ms[n] = mass[j];
+      n += r2 < reach2 ? 1 : 0;
+    }
+    double* const vrs = vr.data();
+    std::array<double*, curl_components<Dim>> vcs{};
+    for (int k = 0; k < curl_components<Dim>; ++k) vcs[k] = vc[k].data();
+    const double* d0 = d[0];
+    const double* d1 = d[Dim > 1 ? 1 : 0];
+    const double* d2 = d[Dim > 2 ? 2 : 0];
+    const double* w0 = w[0];
+    const double* w1 = w[Dim > 1 ? 1 : 0];
+    const double* w2 = w[Dim > 2 ? 2 : 0];
+#pragma omp simd
+    for (std::size_t k = 0; k < n; ++k) {
+      const double rk = std::sqrt(r2s[k]);
+      const double r_inv = rk > 0.0 ? 1.0 / rk : 0.0;
+      double dot = d0[k] * w0[k];
+      if constexpr (Dim > 1) dot += d1[k] * w1[k];
+      if constexpr (Dim > 2) dot += d2[k] * w2[k];
+      r2s[k] = rk;
+      vrs[k] = dot * r_inv;
+      // (v_ij x x_hat): z in 2D, the vector in 3D (cross_components' order).
+      if constexpr (Dim == 2) {
+        vcs[0][k] = w0[k] * (d1[k] * r_inv) - w1[k] * (d0[k] * r_inv);
+      } else if constexpr (Dim == 3) {
+        vcs[0][k] = w1[k] * (d2[k] * r_inv) - w2[k] * (d1[k] * r_inv);
+        vcs[1][k] = w2[k] * (d0[k] * r_inv) - w0[k] * (d2[k] * r_inv);
+        vcs[2][k] = w0[k] * (d1[k] * r_inv) - w1[k] * (d0[k] * r_inv);
+      }
+    }
+    size = n;
   }
-  void push(double r_ij, double m_j, double vr_ij,
-            const std::array<double, curl_components<Dim>>& vc_ij) {
-    r[size] = r_ij;
-    m[size] = m_j;
-    vr[size] = vr_ij;
-    for (int k = 0; k < curl_components<Dim>; ++k) vc[k][size] = vc_ij[k];
-    ++size;
-  }
-  void finish() { cache.size = size; }
 };
 
 // Kernel sums of particle i at smoothing length h, the self-contribution included.
