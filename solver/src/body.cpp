@@ -93,18 +93,21 @@ double Body::fluid_angle(std::size_t k) const {
 
 BodyLocation locate(const Body& body, const Vec<2>& p) {
   BodyLocation where;
-  where.distance = std::numeric_limits<double>::infinity();
+  // Squared distances in the loop (the driver locates every real particle every step: the square
+  // roots were most of the cost), one square root at the end: norm() is sqrt(squaredNorm()).
+  double best = std::numeric_limits<double>::infinity();
   double parameter = 0.0;
   for (std::size_t s = 0; s < body.segment_count(); ++s) {
     const Segment seg = body.segment(s);
     const double t = seg.closest_parameter(p);
-    const double d = (p - (seg.a + t * seg.direction())).norm();
-    if (d < where.distance) {
-      where.distance = d;
+    const double d2 = (p - (seg.a + t * seg.direction())).squaredNorm();
+    if (d2 < best) {
+      best = d2;
       where.segment = s;
       parameter = t;
     }
   }
+  where.distance = std::sqrt(best);
   const std::size_t s = where.segment;
   const Segment seg = body.segment(s);
   const std::size_t n_points = body.points.size();

@@ -1,7 +1,8 @@
 #pragma once
 // The force pass: dv/dt, du/dt and the per-particle signal speed for active particles
-// i < n_active, by a gather loop (each i sums force_pair over its neighbours j; OpenMP over i, no
-// atomics). Ghosts (i >= n_active) take part as neighbours only.
+// i < n_active, by a gather loop (each i sums the pair terms over its neighbours j; OpenMP over
+// i, no atomics) or, at one thread, by a symmetric sweep (each pair once, both sides: see
+// PairSweep). Ghosts (i >= n_active) take part as neighbours only.
 //
 // Reads, for every particle (active and ghosts): x, v, m, rho, h, omega, p, cs, u, and alpha
 // (time-dependent switches) or div_v, curl_v (Balsara). Writes a[i], dudt[i] for i < n_active
@@ -35,9 +36,9 @@ struct PairBuffer;
 // How the force pass visits the pairs. gather: every active particle sums over its own list
 // (OpenMP over particles, no write to another particle: the result does not depend on the
 // thread count). symmetric: one thread visits each pair once, from its lower index, and adds to
-// both sides: half the neighbour loads and pair evaluations (0.6x the pass's time on the wind
-// tunnel, perf/loops). automatic: symmetric at one thread, else gather. The two agree to
-// round-off (forces_test).
+// both sides: half the neighbour loads and pair evaluations (0.7x the pass's time on the 3D
+// Sedov lattice, 0.8x on the 2D one: bench_loops ForcePass). automatic: symmetric at one
+// thread, else gather. The two agree to round-off (conservation_test).
 enum class PairSweep { automatic, gather, symmetric };
 
 // Scratch of the force pass, reused between calls.
@@ -148,6 +149,27 @@ struct PairBuffer {
     partner.assign(capacity, 0);
   }
   double* field(int f) { return storage.data() + static_cast<std::size_t>(f) * capacity; }
+
+  // The SIMD width the pair loops are padded to. A half row holds about 9 interacting pairs (a
+  // full one 18): unpadded, the scalar remainder of the 8-wide loop took 3 times the time of
+  // the vector body (perf, wind tunnel).
+  static constexpr std::size_t kLanes = 8;
+  // Fills slots [n, n rounded up to kLanes) with pairs that add nothing: massless (the pair
+  // terms of side a are all times m_b), at rest relative to a (w = 0: no viscosity), silent (c =
+  // 0: their signal speed is c_a, which v_sig starts from) and beyond the support (r2 = r2_far >
+  // 0, so 1/r is finite). Their other fields are whatever finite values the slots last held
+  // (zeros, or a neighbour's); the symmetric sweep does not scatter them. Returns the padded
+  // count; needs capacity >= n + kLanes - 1.
+  std::size_t pad(std::size_t n, double r2_far) {
+    const std::size_t end = (n + kLanes - 1) / kLanes * kLanes;
+    for (std::size_t k = n; k < end; ++k) {
+      field(r2)[k] = r2_far;
+      field(vx)[k] = 0.0;
+      field(m)[k] = 0.0;
+      field(c)[k] = 0.0;
+    }
+    return end;
+  }
 };
 
 // The gather loop for one compile-time formulation: per particle, collect the neighbours within
@@ -169,7 +191,7 @@ void force_gather(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourList
     for (std::ptrdiff_t i = 0; i < count; ++i) {
       const ForceSource<Dim>& a = src[i];
       const auto neighbours = list.of(static_cast<std::size_t>(i));
-      buffer.reserve(neighbours.size());
+      buffer.reserve(neighbours.size() + F::kLanes);
       double* dx[3] = {buffer.field(0), Dim > 1 ? buffer.field(1) : nullptr,
                        Dim > 2 ? buffer.field(2) : nullptr};
       double* const r2s = buffer.field(F::r2);
@@ -212,6 +234,7 @@ void force_gather(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourList
         }
         n += interacts ? 1 : 0;
       }
+      n = buffer.pad(n, 4.0 * support2 * a.side.h * a.side.h);
       const PairSide sa = a.side;
       double a0 = 0.0, a1 = 0.0, a2 = 0.0, du_dt = 0.0, v_max = sa.c;
       const double* d0 = dx[0];
@@ -271,7 +294,7 @@ void force_symmetric(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourL
   for (std::size_t i = 0; i < n_active; ++i) {
     const ForceSource<Dim>& a = src[i];
     const auto neighbours = list.of(i);
-    buffer.reserve(neighbours.size());
+    buffer.reserve(neighbours.size() + F::kLanes);
     // The upper half of the row, by index alone (no neighbour data read for the lower half).
     std::uint32_t* const upper = buffer.index.data();
     std::size_t n_upper = 0;
@@ -297,6 +320,11 @@ void force_symmetric(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourL
     // Branch-free compaction, as in force_gather.
     std::size_t n = 0;
     for (std::size_t k = 0; k < n_upper; ++k) {
+      if (k + kPrefetchAhead < n_upper) {
+        const ForceSource<Dim>* ahead = &src[upper[k + kPrefetchAhead]];
+        __builtin_prefetch(ahead);
+        __builtin_prefetch(reinterpret_cast<const char*>(ahead) + 64);
+      }
       const std::uint32_t j = upper[k];
       const ForceSource<Dim>& b = src[j];
       const Vec<Dim> x_ab = separation(a.x, b.x);
@@ -322,6 +350,7 @@ void force_symmetric(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourL
       n += interacts ? 1 : 0;
     }
     const std::size_t n_pairs = n;
+    n = buffer.pad(n, 4.0 * support2 * a.side.h * a.side.h);
     // The pair results of j's side go back into the buffer (radial into r2, du_b into vx, v_sig
     // into h: each slot is read before it is written).
     const PairSide sa = a.side;

@@ -5,7 +5,7 @@
 //   boundary crossings (wall reflection every step; periodic wrap at each rebuild)
 //   neighbour rebuild when the particles moved apart by more than the skin, or a parent of a
 //   boundary image moved by more than it (or after an output: see below): sort the real
-//   particles by cell every few rebuilds, make the wall ghosts, build the lists over all
+//   particles by cell if 8 steps have passed, make the wall ghosts, build the lists over all
 //   particles
 //   density pass (h solve) -> equation of state -> switches -> ghosts take their parents' fields
 //   force pass -> time step for the next step

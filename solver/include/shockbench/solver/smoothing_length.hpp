@@ -50,14 +50,15 @@ std::array<double, curl_components<Dim>> cross_components(const Vec<Dim>& a, con
 // The neighbours of one particle i that lie within its list's reach, in structure-of-arrays form
 // so the repeated sums of the h iteration are tight (vectorised) loops. Reused between particles
 // and calls: it allocates only when a particle has more neighbours than any before.
+// How many candidates ahead the neighbour loops prefetch.
+inline constexpr std::size_t kPrefetchAhead = 6;
+
 template <int Dim>
 struct NeighbourCache {
   std::vector<double> r;                                     // |x_ij|
   std::vector<double> m;                                     // m_j
   std::vector<double> vr;                                    // v_ij . x_hat_ij (0 for r = 0)
   std::array<std::vector<double>, curl_components<Dim>> vc;  // (v_ij x x_hat_ij) components
-  // Scratch of fill(): x_ij and v_ij per candidate (r holds |x_ij|^2 until it is done).
-  std::array<std::vector<double>, Dim> dx, dv;
   std::size_t size = 0;
 
   void clear() { size = 0; }
@@ -70,8 +71,6 @@ struct NeighbourCache {
     m.resize(capacity);
     vr.resize(capacity);
     for (auto& c : vc) c.resize(capacity);
-    for (auto& c : dx) c.resize(capacity);
-    for (auto& c : dv) c.resize(capacity);
   }
   void push(double r_ij, double m_j, double vr_ij,
             const std::array<double, curl_components<Dim>>& vc_ij) {
@@ -88,63 +87,60 @@ struct NeighbourCache {
   }
 
   // Fills the cache with the candidates j of particle i (position xi, velocity vi) closer than
-  // sqrt(reach2), in two passes. The first gathers x_ij, v_ij and m_j of every candidate (scalar:
-  // the neighbours lie scattered in memory) and keeps the ones within reach branch-free: every
-  // candidate is written at slot n, and n advances only for a kept one (about a quarter of a
-  // skin list falls outside its own particle's reach, in no predictable order). The second
-  // turns them into r, v_ij . x_hat and v_ij x x_hat over contiguous arrays, where the square
-  // roots and divisions vectorise.
+  // sqrt(reach2), in two passes. The first reads x_j, v_j and m_j of every candidate (scalar: the
+  // neighbours lie scattered in memory), writes |x_ij|^2, m_j, v_ij . x_ij and v_ij x x_ij, and
+  // keeps the ones within reach branch-free: every candidate is written at slot n, and n
+  // advances only for a kept one (about a tenth of a skin list falls outside its own particle's
+  // reach, in no predictable order). The second takes the square roots and divides by r over
+  // contiguous arrays, where they vectorise.
   template <typename Separation>
   void fill(const Vec<Dim>& xi, const Vec<Dim>& vi, std::span<const std::uint32_t> candidates,
             const Vec<Dim>* x, const Vec<Dim>* v, const double* mass, double reach2,
             const Separation& separation) {
     reserve(candidates.size());
-    double* const r2s = r.data();
+    double* const rs = r.data();
     double* const ms = m.data();
-    std::array<double*, Dim> d, w;
-    for (int k = 0; k < Dim; ++k) {
-      d[k] = dx[k].data();
-      w[k] = dv[k].data();
-    }
-    std::size_t n = 0;
-    for (std::uint32_t j : candidates) {
-      const Vec<Dim> x_ij = separation(xi, x[j]);
-      const Vec<Dim> v_ij = vi - v[j];
-      const double r2 = x_ij.squaredNorm();
-      for (int k = 0; k < Dim; ++k) {
-        d[k][n] = x_ij[k];
-        w[k][n] = v_ij[k];
-      }
-      r2s[n] = r2;
-      ms[n] = mass[j];
-      n += r2 < reach2 ? 1 : 0;
-    }
     double* const vrs = vr.data();
     std::array<double*, curl_components<Dim>> vcs{};
     for (int k = 0; k < curl_components<Dim>; ++k) vcs[k] = vc[k].data();
-    const double* d0 = d[0];
-    const double* d1 = d[Dim > 1 ? 1 : 0];
-    const double* d2 = d[Dim > 2 ? 2 : 0];
-    const double* w0 = w[0];
-    const double* w1 = w[Dim > 1 ? 1 : 0];
-    const double* w2 = w[Dim > 2 ? 2 : 0];
+    std::size_t n = 0;
+    const std::size_t count = candidates.size();
+    for (std::size_t c = 0; c < count; ++c) {
+      // The candidates lie scattered over a few cell rows: ask for their lines a few ahead.
+      if (c + kPrefetchAhead < count) {
+        const std::uint32_t ahead = candidates[c + kPrefetchAhead];
+        __builtin_prefetch(&x[ahead]);
+        __builtin_prefetch(&v[ahead]);
+        __builtin_prefetch(&mass[ahead]);
+      }
+      const std::uint32_t j = candidates[c];
+      const Vec<Dim> x_ij = separation(xi, x[j]);
+      const Vec<Dim> v_ij = vi - v[j];
+      const double r2 = x_ij.squaredNorm();
+      const auto cross = cross_components<Dim>(v_ij, x_ij);
+      rs[n] = r2;
+      ms[n] = mass[j];
+      vrs[n] = v_ij.dot(x_ij);
+      for (int k = 0; k < curl_components<Dim>; ++k) vcs[k][n] = cross[k];
+      n += r2 < reach2 ? 1 : 0;
+    }
+    // The curl components as three pointers (unused ones alias the first; 1D has none).
+    double* vc_k[3] = {nullptr, nullptr, nullptr};
+    if constexpr (curl_components < Dim >> 0) {
+      for (int k = 0; k < 3; ++k) vc_k[k] = vcs[k < curl_components<Dim> ? k : 0];
+    }
+    double* const vc0 = vc_k[0];
+    double* const vc1 = vc_k[1];
+    double* const vc2 = vc_k[2];
 #pragma omp simd
     for (std::size_t k = 0; k < n; ++k) {
-      const double rk = std::sqrt(r2s[k]);
+      const double rk = std::sqrt(rs[k]);
       const double r_inv = rk > 0.0 ? 1.0 / rk : 0.0;
-      double dot = d0[k] * w0[k];
-      if constexpr (Dim > 1) dot += d1[k] * w1[k];
-      if constexpr (Dim > 2) dot += d2[k] * w2[k];
-      r2s[k] = rk;
-      vrs[k] = dot * r_inv;
-      // (v_ij x x_hat): z in 2D, the vector in 3D (cross_components' order).
-      if constexpr (Dim == 2) {
-        vcs[0][k] = w0[k] * (d1[k] * r_inv) - w1[k] * (d0[k] * r_inv);
-      } else if constexpr (Dim == 3) {
-        vcs[0][k] = w1[k] * (d2[k] * r_inv) - w2[k] * (d1[k] * r_inv);
-        vcs[1][k] = w2[k] * (d0[k] * r_inv) - w0[k] * (d2[k] * r_inv);
-        vcs[2][k] = w0[k] * (d1[k] * r_inv) - w1[k] * (d0[k] * r_inv);
-      }
+      rs[k] = rk;
+      vrs[k] *= r_inv;
+      if constexpr (curl_components < Dim >> 0) vc0[k] *= r_inv;
+      if constexpr (curl_components < Dim >> 1) vc1[k] *= r_inv;
+      if constexpr (curl_components < Dim >> 2) vc2[k] *= r_inv;
     }
     size = n;
   }
