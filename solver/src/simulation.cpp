@@ -213,7 +213,7 @@ void Simulation<Dim>::transfer(StepReport& report) {
   // asks for). A real particle waiting beyond the plane moves on as it would as a departed ghost,
   // inside the layer: the wait ends once it is a kernel radius beyond. The prediction reads only
   // what the evaluations since the last rebuild measured, so a restart repeats it.
-  const bool rebuild_expected = force_rebuild_
+  const bool rebuild_expected = !options_.defer_removals || force_rebuild_
                                 || 2.0 * (drift_spread_ + drift_growth_) > drift_slack_
                                 || drift_anchored_ + drift_anchored_growth_ > drift_slack_;
   for (const auto& o : outflows_) {

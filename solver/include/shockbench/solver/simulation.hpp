@@ -66,6 +66,11 @@ struct SimulationOptions {
   Integrator integrator = Integrator::leapfrog_kdk;
   double skin = 0.15;    // relative Verlet skin of the neighbour lists
   double dt_max = 1e30;  // cap on the time step (e.g. output spacing / 2)
+  // Outflow removals wait for a rebuild the lists need anyway (transfer() in simulation.cpp).
+  // Off: every particle beyond an exit plane is removed at the start of the next step. Runs
+  // that regularize turn it off: with waiting particles transferred onto the lattice the
+  // wedge's plateau under rsph came out -2.7% instead of -0.5% (resolution 50; not explained).
+  bool defer_removals = true;
 };
 
 // The state of the integrator between steps, beside the particles: what a restart needs.
