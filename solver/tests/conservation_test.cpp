@@ -57,6 +57,20 @@ std::string label(const Scheme& s) {
          + (s.conductivity ? "/conductivity" : "");
 }
 
+// A jittered periodic set (seed) with h varied by +-10% per particle, so the pair terms see
+// h_i != h_j even at fixed h, and alpha spread over the scheme's range (seed h_seed).
+template <int Dim>
+ParticleSet<Dim> varied_particles(int n, const Scheme& s, unsigned seed, unsigned h_seed) {
+  ParticleSet<Dim> p = jittered<Dim>(n, s.eta, 0.3, 0.2, 0.8, seed);
+  std::mt19937_64 rng(h_seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.h[i] *= 0.9 + 0.2 * unit(rng);
+    p.alpha[i] = s.alpha_min + (s.alpha_max - s.alpha_min) * unit(rng);
+  }
+  return p;
+}
+
 template <int Dim>
 void check_conservation(int n) {
   using K = Kernel<CubicSpline, Dim>;
@@ -73,14 +87,7 @@ void check_conservation(int n) {
             s.viscosity = viscosity;
             s.viscosity_switch = type;
             s.conductivity = conductivity;
-            ParticleSet<Dim> p = jittered<Dim>(n, s.eta, 0.3, 0.2, 0.8, 1000 + Dim);
-            // Fixed h: vary it per particle so the pair terms see h_i != h_j.
-            std::mt19937_64 rng(7);
-            std::uniform_real_distribution<double> unit(0.0, 1.0);
-            for (std::size_t i = 0; i < p.size(); ++i) {
-              p.h[i] *= 0.9 + 0.2 * unit(rng);
-              p.alpha[i] = s.alpha_min + (s.alpha_max - s.alpha_min) * unit(rng);
-            }
+            const ParticleSet<Dim> p = varied_particles<Dim>(n, s, 1000 + Dim, 7);
             for (PairSweep sweep : {PairSweep::gather, PairSweep::symmetric}) {
               ParticleSet<Dim> q = p;
               run_pipeline<K, Dim>(q, box, s, sweep);
@@ -180,13 +187,7 @@ void check_sweeps_agree(int n) {
           s.viscosity = viscosity;
           s.viscosity_switch = ViscositySwitch::morris_monaghan;
           s.conductivity = conductivity;
-          ParticleSet<Dim> p = jittered<Dim>(n, s.eta, 0.3, 0.2, 0.8, 2000 + Dim);
-          std::mt19937_64 rng(9);
-          std::uniform_real_distribution<double> unit(0.0, 1.0);
-          for (std::size_t i = 0; i < p.size(); ++i) {
-            p.h[i] *= 0.9 + 0.2 * unit(rng);
-            p.alpha[i] = s.alpha_min + (s.alpha_max - s.alpha_min) * unit(rng);
-          }
+          ParticleSet<Dim> p = varied_particles<Dim>(n, s, 2000 + Dim, 9);
           run_pipeline<K, Dim>(p, box, s, PairSweep::gather);
           const NeighbourList list = brute_force_neighbours(p, box, K::support);
           const std::size_t n_active = 2 * p.size() / 3;

@@ -172,6 +172,108 @@ struct PairBuffer {
   }
 };
 
+// The columns of a PairBuffer as raw pointers, held in a local so that they stay in registers
+// and the pair loops vectorise. Both sweeps fill them with collect() and read them with side().
+template <int Dim>
+struct PairColumns {
+  using F = PairBuffer<Dim>;
+  double* dx[3];
+  double* r2;
+  double* vx;
+  double* h;
+  double* h_inv;
+  double* grad_norm;
+  double* m;
+  double* rho;
+  double* c;
+  double* pressure_term;
+  double* visc_scale;
+  double* p;
+  double* u;
+  std::uint32_t* partner;
+
+  explicit PairColumns(PairBuffer<Dim>& b)
+      : dx{b.field(0), Dim > 1 ? b.field(1) : b.field(0), Dim > 2 ? b.field(2) : b.field(0)},
+        r2(b.field(F::r2)),
+        vx(b.field(F::vx)),
+        h(b.field(F::h)),
+        h_inv(b.field(F::h_inv)),
+        grad_norm(b.field(F::grad_norm)),
+        m(b.field(F::m)),
+        rho(b.field(F::rho)),
+        c(b.field(F::c)),
+        pressure_term(b.field(F::pressure_term)),
+        visc_scale(b.field(F::visc_scale)),
+        p(b.field(F::p)),
+        u(b.field(F::u)),
+        partner(b.partner.data()) {}
+
+  // Collects the candidates of particle a that interact with it (|x_ab| < support max(h_a,
+  // h_b), x_ab != 0) into slots 0..n-1 and returns n. Branch-free compaction: every candidate is
+  // written at slot n and n advances only for an interacting one. About a third of the listed
+  // candidates (the skin, the max(h_a, h_b) rule) fail the test in no predictable order; a
+  // branch on it mispredicted so often that this copy loop cost more than the SIMD sum after
+  // it. The lines of the candidates a few ahead are prefetched (they lie scattered over a few
+  // cell rows).
+  template <bool Conduction>
+  std::size_t collect(const ForceSource<Dim>& a, std::span<const std::uint32_t> candidates,
+                      std::span<const ForceSource<Dim>> src, const MinimumImage<Dim>& separation,
+                      double support2) const {
+    std::size_t n = 0;
+    const std::size_t count = candidates.size();
+    for (std::size_t k = 0; k < count; ++k) {
+      if (k + kPrefetchAhead < count) {
+        const ForceSource<Dim>* ahead = &src[candidates[k + kPrefetchAhead]];
+        __builtin_prefetch(ahead);
+        __builtin_prefetch(reinterpret_cast<const char*>(ahead) + 64);
+      }
+      const std::uint32_t j = candidates[k];
+      const ForceSource<Dim>& b = src[j];
+      const Vec<Dim> x_ab = separation(a.x, b.x);
+      const double r2_ab = x_ab.squaredNorm();
+      const double h_max = std::max(a.side.h, b.side.h);
+      const bool interacts = (r2_ab < support2 * h_max * h_max) & (r2_ab != 0.0);
+      for (int d = 0; d < Dim; ++d) dx[d][n] = x_ab[d];
+      r2[n] = r2_ab;
+      vx[n] = (a.v - b.v).dot(x_ab);
+      h[n] = b.side.h;
+      h_inv[n] = b.side.h_inv;
+      grad_norm[n] = b.side.grad_norm;
+      m[n] = b.side.m;
+      rho[n] = b.side.rho;
+      c[n] = b.side.c;
+      pressure_term[n] = b.side.pressure_term;
+      visc_scale[n] = b.side.visc_scale;
+      if constexpr (Conduction) {
+        p[n] = b.side.p;
+        u[n] = b.side.u;
+      }
+      partner[n] = j;
+      n += interacts ? 1 : 0;
+    }
+    return n;
+  }
+
+  // The neighbour's side of slot k.
+  template <bool Conduction>
+  PairSide side(std::size_t k) const {
+    PairSide sb;
+    sb.h = h[k];
+    sb.h_inv = h_inv[k];
+    sb.grad_norm = grad_norm[k];
+    sb.m = m[k];
+    sb.rho = rho[k];
+    sb.c = c[k];
+    sb.pressure_term = pressure_term[k];
+    sb.visc_scale = visc_scale[k];
+    if constexpr (Conduction) {
+      sb.p = p[k];
+      sb.u = u[k];
+    }
+    return sb;
+  }
+};
+
 // The gather loop for one compile-time formulation: per particle, collect the neighbours within
 // support max(h_a, h_b) into the buffer (scalar), then sum pair_interaction over them (SIMD).
 template <typename K, typename Form, int Dim>
@@ -192,70 +294,19 @@ void force_gather(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourList
       const ForceSource<Dim>& a = src[i];
       const auto neighbours = list.of(static_cast<std::size_t>(i));
       buffer.reserve(neighbours.size() + F::kLanes);
-      double* dx[3] = {buffer.field(0), Dim > 1 ? buffer.field(1) : nullptr,
-                       Dim > 2 ? buffer.field(2) : nullptr};
-      double* const r2s = buffer.field(F::r2);
-      double* const vxs = buffer.field(F::vx);
-      double* const hs = buffer.field(F::h);
-      double* const h_invs = buffer.field(F::h_inv);
-      double* const gns = buffer.field(F::grad_norm);
-      double* const ms = buffer.field(F::m);
-      double* const rhos = buffer.field(F::rho);
-      double* const cs = buffer.field(F::c);
-      double* const pts = buffer.field(F::pressure_term);
-      double* const vss = buffer.field(F::visc_scale);
-      double* const ps = buffer.field(F::p);
-      double* const us = buffer.field(F::u);
-      // Branch-free compaction: every candidate is written at slot n and n advances only for
-      // an interacting one. About a third of the listed candidates (the skin, the max(h_a, h_b)
-      // rule) fail the test in no predictable order; a branch on it mispredicted so often that
-      // this copy loop cost more than the SIMD sum below.
-      std::size_t n = 0;
-      for (std::uint32_t j : neighbours) {
-        const ForceSource<Dim>& b = src[j];
-        const Vec<Dim> x_ab = separation(a.x, b.x);
-        const double r2 = x_ab.squaredNorm();
-        const double h_max = std::max(a.side.h, b.side.h);
-        const bool interacts = (r2 < support2 * h_max * h_max) & (r2 != 0.0);
-        for (int k = 0; k < Dim; ++k) dx[k][n] = x_ab[k];
-        r2s[n] = r2;
-        vxs[n] = (a.v - b.v).dot(x_ab);
-        hs[n] = b.side.h;
-        h_invs[n] = b.side.h_inv;
-        gns[n] = b.side.grad_norm;
-        ms[n] = b.side.m;
-        rhos[n] = b.side.rho;
-        cs[n] = b.side.c;
-        pts[n] = b.side.pressure_term;
-        vss[n] = b.side.visc_scale;
-        if constexpr (Form::conduction) {
-          ps[n] = b.side.p;
-          us[n] = b.side.u;
-        }
-        n += interacts ? 1 : 0;
-      }
+      const PairColumns<Dim> col(buffer);
+      std::size_t n =
+          col.template collect<Form::conduction>(a, neighbours, src, separation, support2);
       n = buffer.pad(n, 4.0 * support2 * a.side.h * a.side.h);
       const PairSide sa = a.side;
       double a0 = 0.0, a1 = 0.0, a2 = 0.0, du_dt = 0.0, v_max = sa.c;
-      const double* d0 = dx[0];
-      const double* d1 = Dim > 1 ? dx[1] : dx[0];
-      const double* d2 = Dim > 2 ? dx[2] : dx[0];
+      const double* d0 = col.dx[0];
+      const double* d1 = col.dx[1];
+      const double* d2 = col.dx[2];
 #pragma omp simd reduction(+ : a0, a1, a2, du_dt) reduction(max : v_max)
       for (std::size_t k = 0; k < n; ++k) {
-        PairSide sb;
-        sb.h = hs[k];
-        sb.h_inv = h_invs[k];
-        sb.grad_norm = gns[k];
-        sb.m = ms[k];
-        sb.rho = rhos[k];
-        sb.c = cs[k];
-        sb.pressure_term = pts[k];
-        sb.visc_scale = vss[k];
-        if constexpr (Form::conduction) {
-          sb.p = ps[k];
-          sb.u = us[k];
-        }
-        const PairScalars s = pair_interaction<K, Form>(sa, sb, r2s[k], vxs[k], coefficients);
+        const PairSide sb = col.template side<Form::conduction>(k);
+        const PairScalars s = pair_interaction<K, Form>(sa, sb, col.r2[k], col.vx[k], coefficients);
         a0 -= s.radial * d0[k];
         if constexpr (Dim > 1) a1 -= s.radial * d1[k];
         if constexpr (Dim > 2) a2 -= s.radial * d2[k];
@@ -302,77 +353,24 @@ void force_symmetric(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourL
       upper[n_upper] = j;
       n_upper += j > i ? 1 : 0;
     }
-    double* dx[3] = {buffer.field(0), Dim > 1 ? buffer.field(1) : nullptr,
-                     Dim > 2 ? buffer.field(2) : nullptr};
-    double* const r2s = buffer.field(F::r2);
-    double* const vxs = buffer.field(F::vx);
-    double* const hs = buffer.field(F::h);
-    double* const h_invs = buffer.field(F::h_inv);
-    double* const gns = buffer.field(F::grad_norm);
-    double* const ms = buffer.field(F::m);
-    double* const rhos = buffer.field(F::rho);
-    double* const cs = buffer.field(F::c);
-    double* const pts = buffer.field(F::pressure_term);
-    double* const vss = buffer.field(F::visc_scale);
-    double* const ps = buffer.field(F::p);
-    double* const us = buffer.field(F::u);
-    std::uint32_t* const js = buffer.partner.data();
-    // Branch-free compaction, as in force_gather.
-    std::size_t n = 0;
-    for (std::size_t k = 0; k < n_upper; ++k) {
-      if (k + kPrefetchAhead < n_upper) {
-        const ForceSource<Dim>* ahead = &src[upper[k + kPrefetchAhead]];
-        __builtin_prefetch(ahead);
-        __builtin_prefetch(reinterpret_cast<const char*>(ahead) + 64);
-      }
-      const std::uint32_t j = upper[k];
-      const ForceSource<Dim>& b = src[j];
-      const Vec<Dim> x_ab = separation(a.x, b.x);
-      const double r2 = x_ab.squaredNorm();
-      const double h_max = std::max(a.side.h, b.side.h);
-      const bool interacts = (r2 < support2 * h_max * h_max) & (r2 != 0.0);
-      for (int d = 0; d < Dim; ++d) dx[d][n] = x_ab[d];
-      r2s[n] = r2;
-      vxs[n] = (a.v - b.v).dot(x_ab);
-      hs[n] = b.side.h;
-      h_invs[n] = b.side.h_inv;
-      gns[n] = b.side.grad_norm;
-      ms[n] = b.side.m;
-      rhos[n] = b.side.rho;
-      cs[n] = b.side.c;
-      pts[n] = b.side.pressure_term;
-      vss[n] = b.side.visc_scale;
-      if constexpr (Form::conduction) {
-        ps[n] = b.side.p;
-        us[n] = b.side.u;
-      }
-      js[n] = j;
-      n += interacts ? 1 : 0;
-    }
-    const std::size_t n_pairs = n;
-    n = buffer.pad(n, 4.0 * support2 * a.side.h * a.side.h);
+    const PairColumns<Dim> col(buffer);
+    const std::size_t n_pairs = col.template collect<Form::conduction>(
+        a, std::span<const std::uint32_t>(upper, n_upper), src, separation, support2);
+    const std::size_t n = buffer.pad(n_pairs, 4.0 * support2 * a.side.h * a.side.h);
     // The pair results of j's side go back into the buffer (radial into r2, du_b into vx, v_sig
     // into h: each slot is read before it is written).
     const PairSide sa = a.side;
     double a0 = 0.0, a1 = 0.0, a2 = 0.0, du_dt = 0.0, v_max = 0.0;
-    const double* d0 = dx[0];
-    const double* d1 = Dim > 1 ? dx[1] : dx[0];
-    const double* d2 = Dim > 2 ? dx[2] : dx[0];
+    const double* d0 = col.dx[0];
+    const double* d1 = col.dx[1];
+    const double* d2 = col.dx[2];
+    double* const r2s = col.r2;
+    double* const vxs = col.vx;
+    double* const hs = col.h;
+    const std::uint32_t* const js = col.partner;
 #pragma omp simd reduction(+ : a0, a1, a2, du_dt) reduction(max : v_max)
     for (std::size_t k = 0; k < n; ++k) {
-      PairSide sb;
-      sb.h = hs[k];
-      sb.h_inv = h_invs[k];
-      sb.grad_norm = gns[k];
-      sb.m = ms[k];
-      sb.rho = rhos[k];
-      sb.c = cs[k];
-      sb.pressure_term = pts[k];
-      sb.visc_scale = vss[k];
-      if constexpr (Form::conduction) {
-        sb.p = ps[k];
-        sb.u = us[k];
-      }
+      const PairSide sb = col.template side<Form::conduction>(k);
       const PairBoth s = pair_interaction_both<K, Form>(sa, sb, r2s[k], vxs[k], coefficients);
       const double radial_a = sb.m * s.radial;
       a0 -= radial_a * d0[k];

@@ -61,7 +61,6 @@ struct NeighbourCache {
   std::array<std::vector<double>, curl_components<Dim>> vc;  // (v_ij x x_hat_ij) components
   std::size_t size = 0;
 
-  void clear() { size = 0; }
   // Makes room for `count` entries and clears.
   void reserve(std::size_t count) {
     size = 0;
@@ -71,19 +70,6 @@ struct NeighbourCache {
     m.resize(capacity);
     vr.resize(capacity);
     for (auto& c : vc) c.resize(capacity);
-  }
-  void push(double r_ij, double m_j, double vr_ij,
-            const std::array<double, curl_components<Dim>>& vc_ij) {
-    if (size == r.size()) {
-      const std::size_t keep = size;
-      reserve(size + 1);
-      size = keep;
-    }
-    r[size] = r_ij;
-    m[size] = m_j;
-    vr[size] = vr_ij;
-    for (int k = 0; k < curl_components<Dim>; ++k) vc[k][size] = vc_ij[k];
-    ++size;
   }
 
   // Fills the cache with the candidates j of particle i (position xi, velocity vi) closer than
