@@ -92,15 +92,42 @@ double Body::fluid_angle(std::size_t k) const {
 }
 
 BodyLocation locate(const Body& body, const Vec<2>& p) {
+  return BodyOutline(body).locate(p);
+}
+
+BodyOutline::BodyOutline(const Body& body) : body_(body) {
+  const std::size_t n_segments = body.segment_count();
+  const std::size_t n_points = body.points.size();
+  for (std::size_t s = 0; s < n_segments; ++s) {
+    const Segment seg = body.segment(s);
+    start_.push_back(seg.a);
+    end_.push_back(seg.b);
+    direction_.push_back(seg.direction());
+    length2_.push_back(seg.direction().squaredNorm());
+    normal_.push_back(seg.right_normal());
+  }
+  for (std::size_t s = 0; s < n_segments; ++s) {
+    const bool start_vertex = body.closed || s > 0;
+    const bool end_vertex = body.closed || s + 2 < n_points;
+    start_vertex_.push_back(start_vertex ? 1 : 0);
+    end_vertex_.push_back(end_vertex ? 1 : 0);
+    start_normal_.push_back(start_vertex
+                                ? Vec<2>(normal_[s] + normal_[(s + n_segments - 1) % n_segments])
+                                : normal_[s]);
+    end_normal_.push_back(end_vertex ? Vec<2>(normal_[s] + normal_[(s + 1) % n_segments])
+                                     : normal_[s]);
+  }
+}
+
+BodyLocation BodyOutline::locate(const Vec<2>& p) const {
   BodyLocation where;
-  // Squared distances in the loop (the driver locates every real particle every step: the square
-  // roots were most of the cost), one square root at the end: norm() is sqrt(squaredNorm()).
+  // Squared distances in the loop, one square root at the end: norm() is sqrt(squaredNorm()).
   double best = std::numeric_limits<double>::infinity();
   double parameter = 0.0;
-  for (std::size_t s = 0; s < body.segment_count(); ++s) {
-    const Segment seg = body.segment(s);
-    const double t = seg.closest_parameter(p);
-    const double d2 = (p - (seg.a + t * seg.direction())).squaredNorm();
+  const std::size_t n_segments = start_.size();
+  for (std::size_t s = 0; s < n_segments; ++s) {
+    const double t = std::clamp((p - start_[s]).dot(direction_[s]) / length2_[s], 0.0, 1.0);
+    const double d2 = (p - (start_[s] + t * direction_[s])).squaredNorm();
     if (d2 < best) {
       best = d2;
       where.segment = s;
@@ -109,17 +136,14 @@ BodyLocation locate(const Body& body, const Vec<2>& p) {
   }
   where.distance = std::sqrt(best);
   const std::size_t s = where.segment;
-  const Segment seg = body.segment(s);
-  const std::size_t n_points = body.points.size();
-  const std::size_t n_segments = body.segment_count();
-  Vec<2> normal = seg.right_normal();
-  Vec<2> nearest = seg.a + parameter * seg.direction();
-  if (parameter == 0.0 && (body.closed || s > 0)) {
-    normal += body.segment((s + n_segments - 1) % n_segments).right_normal();
-    nearest = seg.a;
-  } else if (parameter == 1.0 && (body.closed || s + 2 < n_points)) {
-    normal += body.segment((s + 1) % n_segments).right_normal();
-    nearest = seg.b;
+  Vec<2> normal = normal_[s];
+  Vec<2> nearest = start_[s] + parameter * direction_[s];
+  if (parameter == 0.0 && start_vertex_[s] != 0) {
+    normal = start_normal_[s];
+    nearest = start_[s];
+  } else if (parameter == 1.0 && end_vertex_[s] != 0) {
+    normal = end_normal_[s];
+    nearest = end_[s];
   }
   where.inside = (p - nearest).dot(normal) < 0.0;
   return where;

@@ -91,6 +91,7 @@ std::size_t PolygonWallGhosts::make(ParticleSet<2>& particles, std::size_t n_par
   mirrors_.clear();
   std::vector<std::size_t> first_mirror(bodies.size());
   std::vector<Bounds> box(bodies.size());
+  const std::vector<BodyOutline> outlines(bodies.begin(), bodies.end());
   std::size_t most_segments = 0;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const Body& body = bodies[b];
@@ -131,7 +132,7 @@ std::size_t PolygonWallGhosts::make(ParticleSet<2>& particles, std::size_t n_par
         any = any || near_[s] != 0;
       }
       if (!any) continue;
-      if (inside(body, x)) {
+      if (outlines[b].locate(x).inside) {
         throw std::invalid_argument("polygon wall ghosts: particle id "
                                     + std::to_string(particles.id[i]) + " lies inside body '"
                                     + name_of(body) + "' (call reflect_out_of_bodies first)");
@@ -140,7 +141,7 @@ std::size_t PolygonWallGhosts::make(ParticleSet<2>& particles, std::size_t n_par
         if (near_[s] == 0) continue;
         const std::size_t m = first_mirror[b] + s;
         const Vec<2> g = mirrors_[m].apply(x);
-        const BodyLocation where = locate(body, g);
+        const BodyLocation where = outlines[b].locate(g);
         if (where.inside && where.distance > tie && owned_by(body, s, g, tie)) add(i, m, count);
       }
       std::size_t m = first_mirror[b] + body.segment_count();
@@ -152,7 +153,7 @@ std::size_t PolygonWallGhosts::make(ParticleSet<2>& particles, std::size_t n_par
         if (near_[before] != 0 && near_[k] != 0 && faces(body.segment(before), x)
             && faces(body.segment(k), x)) {
           const Vec<2> g1 = mirrors_[m].apply(x), g2 = mirrors_[m + 1].apply(x);
-          const BodyLocation w1 = locate(body, g1), w2 = locate(body, g2);
+          const BodyLocation w1 = outlines[b].locate(g1), w2 = outlines[b].locate(g2);
           if (w1.inside && w1.distance > tie) add(i, m, count);
           if ((g2 - g1).norm() > tie && w2.inside && w2.distance > tie) add(i, m + 1, count);
         }
@@ -186,14 +187,21 @@ void PolygonWallGhosts::update(ParticleSet<2>& particles) const {
 
 std::size_t reflect_out_of_bodies(ParticleSet<2>& particles, std::size_t n_real,
                                   std::span<const Body> bodies) {
+  const std::vector<BodyOutline> outlines(bodies.begin(), bodies.end());
+  return reflect_out_of_bodies(particles, n_real, std::span<const BodyOutline>(outlines));
+}
+
+std::size_t reflect_out_of_bodies(ParticleSet<2>& particles, std::size_t n_real,
+                                  std::span<const BodyOutline> outlines) {
   constexpr int kMaxReflections = 4;
   std::size_t reflections = 0;
-  for (const Body& body : bodies) {
+  for (const BodyOutline& outline : outlines) {
+    const Body& body = outline.body();
     const Bounds box = bounds_of(body);
     for (std::size_t i = 0; i < n_real; ++i) {
       // An open polyline's body extends beyond its points: no shortcut for it.
       if (body.closed && !box.contains(particles.x[i], 0.0)) continue;
-      BodyLocation where = locate(body, particles.x[i]);
+      BodyLocation where = outline.locate(particles.x[i]);
       int count = 0;
       while (where.inside) {
         if (count == kMaxReflections) {
@@ -205,7 +213,7 @@ std::size_t reflect_out_of_bodies(ParticleSet<2>& particles, std::size_t n_real,
         particles.x[i] = wall.mirror(particles.x[i]);
         particles.v[i] = reflect_vector(particles.v[i], wall.right_normal());
         ++count;
-        where = locate(body, particles.x[i]);
+        where = outline.locate(particles.x[i]);
       }
       reflections += static_cast<std::size_t>(count);
     }

@@ -90,6 +90,7 @@ void Simulation<Dim>::open_blocks(double time, std::int64_t rows_joined) {
     buffer_.emplace(in);
   }
   for (const auto& o : spec_.outflows) outflows_.emplace_back(o);
+  for (const auto& body : spec_.bodies) outlines_.emplace_back(body);
 }
 
 template <int Dim>
@@ -371,7 +372,9 @@ template <int Dim>
 std::size_t Simulation<Dim>::reflect_all(StepReport* report) {
   std::size_t count = reflect_at_walls(particles_, n_real_, spec_.walls);
   if constexpr (Dim == 2) {
-    if (!spec_.bodies.empty()) count += reflect_out_of_bodies(particles_, n_real_, spec_.bodies);
+    if (!outlines_.empty()) {
+      count += reflect_out_of_bodies(particles_, n_real_, std::span<const BodyOutline>(outlines_));
+    }
   }
   if (report) report->reflections = count;
   return count;

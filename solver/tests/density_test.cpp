@@ -181,6 +181,56 @@ TEST(Density, ReportsParticlesBeyondTheListsReachAndResumesOnThem) {
   EXPECT_EQ(q.h[0], eta * dx);
 }
 
+// The h iteration starts from predicted_h: on a lattice compressed homologously (v = -eps x, so
+// div v = -2 eps and h shrinks by the factor 1 - eps dt) the guess is off by (eps dt)^2 / 2 =
+// 2e-7, within the tolerance 1e-6, and every interior particle converges on its first density
+// sum. Started from the previous h (off by eps dt = 1e-3) each needs at least two.
+TEST(Density, PredictedHConvergesOnTheFirstSumUnderUniformCompression) {
+  const int n = 24;
+  const double eta = 1.2, dx = 1.0 / n, eps = 0.5, dt = 2e-3;
+  ParticleSet<2> p = lattice<2>(n, 1.0, eta);
+  const Box<2> box = unit_box<2>(false);
+  const Scheme scheme = scheme_with(SmoothingMode::adaptive, eta);
+  const Vec<2> centre(0.5, 0.5);
+  for (std::size_t i = 0; i < p.size(); ++i) p.v[i] = -eps * (p.x[i] - centre);
+  // Interior: more than a list radius from the open edges, where the sums are the lattice's.
+  std::vector<std::uint32_t> interior;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec<2> d = p.x[i] - centre;
+    if (std::max(std::abs(d[0]), std::abs(d[1])) < 0.5 - 4.0 * eta * dx) {
+      interior.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+  ASSERT_GT(interior.size(), 50u);
+  const double list_radius = 1.3 * Cubic2::support;
+  NeighbourList list = brute_force_neighbours(p, box, list_radius);
+  std::vector<double> reach;
+  fill_reach(p, list_radius, p.size(), reach);
+  DensityWorkspace<2> work;
+  density_loop<Cubic2, 2>(p, p.size(), list, reach, box, scheme, work);
+  for (std::uint32_t i : interior) {
+    ASSERT_TRUE(close_rel(p.div_v[i], -2.0 * eps, 1e-9, "div v of the homologous flow"));
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) p.x[i] = centre + (1.0 - eps * dt) * (p.x[i] - centre);
+
+  DensityOptions options;
+  options.dt_since_previous = dt;
+  options.only = interior;
+  const auto sums_per_particle = [&](ParticleSet<2> q) {
+    const DensityReport report =
+        density_loop<Cubic2, 2>(q, q.size(), list, reach, box, scheme, work, options);
+    EXPECT_TRUE(report.complete());
+    for (std::uint32_t i : interior) {
+      EXPECT_TRUE(close_rel(q.h[i] * std::sqrt(q.rho[i] / q.m[i]), eta, 1e-6, "converged h"));
+    }
+    return static_cast<double>(report.iterations) / static_cast<double>(interior.size());
+  };
+  EXPECT_EQ(sums_per_particle(p), 1.0);
+  ParticleSet<2> unpredicted = p;
+  unpredicted.div_v.assign(p.size(), 0.0);  // predicted_h then returns the previous h
+  EXPECT_GE(sums_per_particle(unpredicted), 2.0);
+}
+
 TEST(Density, OnlyActiveParticlesAreUpdatedButGhostsContribute) {
   ParticleSet<1> p = lattice<1>(32, 1.0, 1.2);
   const Box<1> box = unit_box<1>(true);

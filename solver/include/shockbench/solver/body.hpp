@@ -19,6 +19,7 @@
 // YAML parsing lives elsewhere; this is the validated geometry.
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -61,6 +62,27 @@ struct BodyLocation {
   bool inside = false;
 };
 BodyLocation locate(const Body& body, const Vec<2>& p);
+
+// A body's outline with what locate() reads precomputed: each segment's start, direction,
+// squared length and fluid normal, and the pseudo-normals at its ends. locate(body, p) derives
+// them on every call (a square root and a division per segment, an integer division per
+// index); the drift's reflections locate every real particle every step and keep one of these
+// per body instead. Same arithmetic, so the same location bit for bit.
+class BodyOutline {
+ public:
+  explicit BodyOutline(const Body& body);
+  BodyLocation locate(const Vec<2>& p) const;
+  const Body& body() const { return body_; }
+
+ private:
+  Body body_;
+  std::vector<Vec<2>> start_, end_, direction_, normal_;
+  std::vector<double> length2_;
+  // Side normals when the nearest point is segment s's start or end vertex (the pseudo-normal,
+  // or the segment's own normal at the free end of an open polyline), and that vertex's use.
+  std::vector<Vec<2>> start_normal_, end_normal_;
+  std::vector<std::uint8_t> start_vertex_, end_vertex_;
+};
 
 inline bool inside(const Body& body, const Vec<2>& p) {
   return locate(body, p).inside;

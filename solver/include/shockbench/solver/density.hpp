@@ -58,11 +58,13 @@ struct DensityWorkspace {
   std::vector<SmoothingStatus> status;
 };
 
-template <typename K, int Dim>
-DensityReport density_loop(ParticleSet<Dim>& particles, std::size_t n_active,
-                           const NeighbourList& list, std::span<const double> reach,
-                           const Box<Dim>& box, const Scheme& scheme, DensityWorkspace<Dim>& work,
-                           const DensityOptions& options = {}) {
+// density_loop for one separation type (MinimumImage, or PlainSeparation without periodic
+// directions).
+template <typename K, int Dim, typename Separation>
+DensityReport density_sweep(ParticleSet<Dim>& particles, std::size_t n_active,
+                            const NeighbourList& list, std::span<const double> reach,
+                            const Scheme& scheme, DensityWorkspace<Dim>& work,
+                            const DensityOptions& options, const Separation& separation) {
   if (n_active > particles.size() || list.particles() < n_active) {
     throw std::invalid_argument("density: n_active must not exceed the particles or the list");
   }
@@ -85,7 +87,6 @@ DensityReport density_loop(ParticleSet<Dim>& particles, std::size_t n_active,
   const Vec<Dim>* x = particles.x.data();
   const Vec<Dim>* v = particles.v.data();
   const double* m = particles.m.data();
-  const MinimumImage<Dim> separation(box);
   DensityReport report;
   std::size_t updated = 0, unconverged = 0, iterations = 0, bisections = 0;
   int max_iterations = 0;
@@ -120,7 +121,9 @@ DensityReport density_loop(ParticleSet<Dim>& particles, std::size_t n_active,
 
       SmoothingSolution<Dim> sol;
       if (adaptive) {
-        sol = solve_smoothing_length<K, Dim>(cache, m[i], particles.h[i], h_max, scheme.eta,
+        const double h_guess = predicted_h<Dim>(particles.h[i], particles.div_v[i],
+                                                particles.ddiv_v_dt[i], options.dt_since_previous);
+        sol = solve_smoothing_length<K, Dim>(cache, m[i], h_guess, h_max, scheme.eta,
                                              scheme.h_tolerance, scheme.h_max_iterations);
       } else if (particles.h[i] > h_max) {
         sol.h = particles.h[i];
@@ -169,6 +172,17 @@ DensityReport density_loop(ParticleSet<Dim>& particles, std::size_t n_active,
     for (std::uint32_t i : options.only) collect(i);
   }
   return report;
+}
+
+template <typename K, int Dim>
+DensityReport density_loop(ParticleSet<Dim>& particles, std::size_t n_active,
+                           const NeighbourList& list, std::span<const double> reach,
+                           const Box<Dim>& box, const Scheme& scheme, DensityWorkspace<Dim>& work,
+                           const DensityOptions& options = {}) {
+  return with_separation(box, [&](const auto& separation) {
+    return density_sweep<K, Dim>(particles, n_active, list, reach, scheme, work, options,
+                                 separation);
+  });
 }
 
 // Run-time kernel dispatch of density_loop (instantiated for Dim = 1, 2, 3 in the library).

@@ -215,9 +215,9 @@ struct PairColumns {
   // branch on it mispredicted so often that this copy loop cost more than the SIMD sum after
   // it. The lines of the candidates a few ahead are prefetched (they lie scattered over a few
   // cell rows).
-  template <bool Conduction>
+  template <bool Conduction, typename Separation>
   std::size_t collect(const ForceSource<Dim>& a, std::span<const std::uint32_t> candidates,
-                      std::span<const ForceSource<Dim>> src, const MinimumImage<Dim>& separation,
+                      std::span<const ForceSource<Dim>> src, const Separation& separation,
                       double support2) const {
     std::size_t n = 0;
     const std::size_t count = candidates.size();
@@ -276,15 +276,14 @@ struct PairColumns {
 
 // The gather loop for one compile-time formulation: per particle, collect the neighbours within
 // support max(h_a, h_b) into the buffer (scalar), then sum pair_interaction over them (SIMD).
-template <typename K, typename Form, int Dim>
+template <typename K, typename Form, int Dim, typename Separation>
 void force_gather(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourList& list,
-                  const Box<Dim>& box, const PairCoefficients& coefficients,
+                  const Separation& separation, const PairCoefficients& coefficients,
                   std::span<const ForceSource<Dim>> src, std::span<double> v_sig,
                   std::vector<PairBuffer<Dim>>& buffers) {
   using F = PairBuffer<Dim>;
   const auto count = static_cast<std::ptrdiff_t>(n_active);
   const double support2 = K::support * K::support;
-  const MinimumImage<Dim> separation(box);
   buffers.resize(static_cast<std::size_t>(omp_get_max_threads()));
 #pragma omp parallel
   {
@@ -329,14 +328,13 @@ void force_gather(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourList
 // into the buffer as force_gather does, evaluates both sides in SIMD and adds j's side to j
 // (ghosts, j >= n_active, take nothing). a, du/dt and v_sig of the active particles are summed
 // into, in the order of the lower index: deterministic.
-template <typename K, typename Form, int Dim>
+template <typename K, typename Form, int Dim, typename Separation>
 void force_symmetric(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourList& list,
-                     const Box<Dim>& box, const PairCoefficients& coefficients,
+                     const Separation& separation, const PairCoefficients& coefficients,
                      std::span<const ForceSource<Dim>> src, std::span<double> v_sig,
                      PairBuffer<Dim>& buffer) {
   using F = PairBuffer<Dim>;
   const double support2 = K::support * K::support;
-  const MinimumImage<Dim> separation(box);
   for (std::size_t i = 0; i < n_active; ++i) {
     p.a[i] = Vec<Dim>::Zero();
     p.dudt[i] = 0.0;
@@ -414,17 +412,19 @@ void force_loop(ParticleSet<Dim>& particles, std::size_t n_active, const Neighbo
   const PairCoefficients coefficients = PairCoefficients::from(scheme);
   const bool symmetric = work.sweep == PairSweep::symmetric
                          || (work.sweep == PairSweep::automatic && omp_get_max_threads() == 1);
-  with_formulation(scheme, [&]<typename Form>() {
-    if (symmetric) {
-      work.buffers.resize(std::max<std::size_t>(work.buffers.size(), 1));
-      force_symmetric<K, Form, Dim>(particles, n_active, list, box, coefficients,
-                                    std::span<const ForceSource<Dim>>(work.source), work.v_sig,
-                                    work.buffers[0]);
-    } else {
-      force_gather<K, Form, Dim>(particles, n_active, list, box, coefficients,
-                                 std::span<const ForceSource<Dim>>(work.source), work.v_sig,
-                                 work.buffers);
-    }
+  with_separation(box, [&](const auto& separation) {
+    with_formulation(scheme, [&]<typename Form>() {
+      if (symmetric) {
+        work.buffers.resize(std::max<std::size_t>(work.buffers.size(), 1));
+        force_symmetric<K, Form, Dim>(particles, n_active, list, separation, coefficients,
+                                      std::span<const ForceSource<Dim>>(work.source), work.v_sig,
+                                      work.buffers[0]);
+      } else {
+        force_gather<K, Form, Dim>(particles, n_active, list, separation, coefficients,
+                                   std::span<const ForceSource<Dim>>(work.source), work.v_sig,
+                                   work.buffers);
+      }
+    });
   });
 }
 

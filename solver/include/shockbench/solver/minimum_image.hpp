@@ -35,4 +35,21 @@ struct MinimumImage {
   }
 };
 
+// a - b: MinimumImage of a box without periodic directions, without its rounding. The pair loops
+// take this for every candidate, and in the flows past bodies no direction is periodic.
+template <int Dim>
+struct PlainSeparation {
+  Vec<Dim> operator()(const Vec<Dim>& a, const Vec<Dim>& b) const { return a - b; }
+};
+
+// Calls f(separation) with the separation the box needs: PlainSeparation if no direction is
+// periodic, else MinimumImage (both give a - b bit for bit there).
+template <int Dim, typename F>
+decltype(auto) with_separation(const Box<Dim>& box, F&& f) {
+  bool periodic = false;
+  for (int k = 0; k < Dim; ++k) periodic = periodic || box.periodic[k];
+  if (periodic) return f(MinimumImage<Dim>(box));
+  return f(PlainSeparation<Dim>{});
+}
+
 }  // namespace shockbench::solver

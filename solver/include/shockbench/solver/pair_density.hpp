@@ -19,10 +19,10 @@
 
 namespace shockbench::solver {
 
-template <typename K, int Dim>
+template <typename K, int Dim, typename Separation>
 DensitySums<Dim> pair_density_sums(const ParticleSet<Dim>& p, std::size_t i,
                                    std::span<const std::uint32_t> neighbours,
-                                   const MinimumImage<Dim>& separation, PairKernel pair) {
+                                   const Separation& separation, PairKernel pair) {
   const double h_i = p.h[i];
   const Vec<Dim> x_i = p.x[i];
   const Vec<Dim> v_i = p.v[i];

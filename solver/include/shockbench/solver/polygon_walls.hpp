@@ -124,6 +124,9 @@ class PolygonWallGhosts {
 // reflections (a diagnostic: with ghosts the pressure should stop particles before a wall).
 // Throws std::runtime_error naming the particle if it is still inside after four.
 std::size_t reflect_out_of_bodies(ParticleSet<2>& particles, std::size_t n_real,
+                                  std::span<const BodyOutline> outlines);
+// The same with the outlines built for this call (a run keeps its own: see BodyOutline).
+std::size_t reflect_out_of_bodies(ParticleSet<2>& particles, std::size_t n_real,
                                   std::span<const Body> bodies);
 
 }  // namespace shockbench::solver

@@ -195,9 +195,10 @@ class Simulation {
   WallGhosts<Dim> ghosts_;
   std::optional<InflowBuffer<Dim>> buffer_;
   std::vector<OutflowBoundary<Dim>> outflows_;
-  PolygonWallGhosts polygon_ghosts_;  // 2D only
-  std::size_t box_offset_ = 0;        // index of the first box-face image (n_real_ if no blocks)
-  double eval_time_ = 0.0;            // the time of the positions the evaluation sees
+  PolygonWallGhosts polygon_ghosts_;   // 2D only
+  std::vector<BodyOutline> outlines_;  // of spec_.bodies, for the reflections after each drift
+  std::size_t box_offset_ = 0;         // index of the first box-face image (n_real_ if no blocks)
+  double eval_time_ = 0.0;             // the time of the positions the evaluation sees
   std::size_t joined_ = 0, removed_ = 0;
   double corner_energy_ = 0.0;
   std::vector<double> h_at_build_, reach_;
