@@ -223,6 +223,49 @@ void check_sweeps_agree(int n) {
   EXPECT_EQ(cases, 24u);
 }
 
+// Rows longer than PairBuffer::kChunk are taken in chunks. A list with a wide skin (every
+// particle of the box a candidate), each row shuffled so that interacting pairs fall on both
+// sides of a chunk boundary, must give the forces of the tight list: the same pairs, summed in
+// another order and in two parts (round-off), for both sweeps.
+TEST(Forces, ListsLongerThanAChunkGiveTheForcesOfTheTightList) {
+  using K = Kernel<CubicSpline, 2>;
+  const Box<2> box = unit_box<2>(true);
+  Scheme s;
+  s.viscosity_switch = ViscositySwitch::morris_monaghan;
+  s.conductivity = true;
+  ParticleSet<2> p = varied_particles<2>(20, s, 3000, 11);
+  run_pipeline<K, 2>(p, box, s, PairSweep::gather);
+  const NeighbourList tight = brute_force_neighbours(p, box, K::support);
+  NeighbourList wide = brute_force_neighbours(p, box, 8.5 * K::support);
+  std::mt19937_64 rng(5);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    std::shuffle(wide.index.begin() + static_cast<std::ptrdiff_t>(wide.offset[i]),
+                 wide.index.begin() + static_cast<std::ptrdiff_t>(wide.offset[i + 1]), rng);
+  }
+  std::size_t longest = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) longest = std::max(longest, wide.of(i).size());
+  ASSERT_GT(longest, PairBuffer<2>::kChunk);
+  ASSERT_LT(longest, 2 * PairBuffer<2>::kChunk);
+  for (PairSweep sweep : {PairSweep::gather, PairSweep::symmetric}) {
+    ParticleSet<2> a = p, b = p;
+    ForceWorkspace<2> wa, wb;
+    wa.sweep = wb.sweep = sweep;
+    force_loop<K, 2>(a, p.size(), tight, box, s, wa);
+    force_loop<K, 2>(b, p.size(), wide, box, s, wb);
+    double a_scale = 0.0, du_scale = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      a_scale = std::max(a_scale, a.a[i].norm());
+      du_scale = std::max(du_scale, std::abs(a.dudt[i]));
+    }
+    const char* name = sweep == PairSweep::gather ? "gather" : "symmetric";
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      ASSERT_LE((b.a[i] - a.a[i]).norm(), 1e-13 * a_scale) << name << " particle " << i;
+      ASSERT_LE(std::abs(b.dudt[i] - a.dudt[i]), 1e-13 * du_scale) << name << " particle " << i;
+      ASSERT_EQ(wb.v_sig[i], wa.v_sig[i]) << name << " particle " << i;
+    }
+  }
+}
+
 TEST(Forces, SymmetricSweepAgreesWithTheGather2D) {
   check_sweeps_agree<2>(12);
 }

@@ -120,6 +120,12 @@ void prepare_force_sources(const ParticleSet<Dim>& p, const Scheme& s,
 // The interacting neighbours of one particle in structure-of-arrays form: x_ab, |x_ab|^2,
 // v_ab . x_ab and the neighbour's PairSide, so that the interaction loop vectorises (with
 // AVX-512, eight pairs at a time). Reused between particles and calls.
+//
+// The columns have a fixed length, kStride slots, so that each is a constant offset from the
+// one storage pointer. With a pointer per column the copy loop of collect() ran out of
+// registers and moved a pointer into place for each of its 15 stores (perf, wind tunnel). The
+// length is not a power of two (2112 bytes), so the columns do not fall into the same L1 sets.
+// A row with more candidates than kChunk is taken in chunks.
 template <int Dim>
 struct PairBuffer {
   enum Field : int {
@@ -137,29 +143,25 @@ struct PairBuffer {
     u,
     count
   };
-  std::vector<double> storage;
-  std::vector<std::uint32_t> index, partner;  // the symmetric sweep's row half and pair partners
-  std::size_t capacity = 0;
-
-  void reserve(std::size_t n) {
-    if (n <= capacity) return;
-    capacity = std::max<std::size_t>(64, 2 * n);
-    storage.assign(static_cast<std::size_t>(count) * capacity, 0.0);
-    index.assign(capacity, 0);
-    partner.assign(capacity, 0);
-  }
-  double* field(int f) { return storage.data() + static_cast<std::size_t>(f) * capacity; }
-
   // The SIMD width the pair loops are padded to. A half row holds about 9 interacting pairs (a
   // full one 18): unpadded, the scalar remainder of the 8-wide loop took 3 times the time of
   // the vector body (perf, wind tunnel).
   static constexpr std::size_t kLanes = 8;
+  static constexpr std::size_t kStride = 264;
+  static constexpr std::size_t kChunk = kStride - kLanes;  // candidates per collect()
+
+  std::vector<double> storage = std::vector<double>(count * kStride, 0.0);
+  std::vector<std::uint32_t> partner = std::vector<std::uint32_t>(kStride, 0);
+  std::vector<std::uint32_t> index;  // the symmetric sweep's row half
+
+  double* field(int f) { return storage.data() + static_cast<std::size_t>(f) * kStride; }
+
   // Fills slots [n, n rounded up to kLanes) with pairs that add nothing: massless (the pair
   // terms of side a are all times m_b), at rest relative to a (w = 0: no viscosity), silent (c =
   // 0: their signal speed is c_a, which v_sig starts from) and beyond the support (r2 = r2_far >
   // 0, so 1/r is finite). Their other fields are whatever finite values the slots last held
   // (zeros, or a neighbour's); the symmetric sweep does not scatter them. Returns the padded
-  // count; needs capacity >= n + kLanes - 1.
+  // count; n <= kChunk.
   std::size_t pad(std::size_t n, double r2_far) {
     const std::size_t end = (n + kLanes - 1) / kLanes * kLanes;
     for (std::size_t k = n; k < end; ++k) {
@@ -172,55 +174,37 @@ struct PairBuffer {
   }
 };
 
-// The columns of a PairBuffer as raw pointers, held in a local so that they stay in registers
-// and the pair loops vectorise. Both sweeps fill them with collect() and read them with side().
+// The columns of a PairBuffer, each a constant offset from one pointer (held in a local, so
+// that it stays in a register). Both sweeps fill them with collect() and read them with side().
 template <int Dim>
 struct PairColumns {
   using F = PairBuffer<Dim>;
-  double* dx[3];
-  double* r2;
-  double* vx;
-  double* h;
-  double* h_inv;
-  double* grad_norm;
-  double* m;
-  double* rho;
-  double* c;
-  double* pressure_term;
-  double* visc_scale;
-  double* p;
-  double* u;
+  double* base;
   std::uint32_t* partner;
 
-  explicit PairColumns(PairBuffer<Dim>& b)
-      : dx{b.field(0), Dim > 1 ? b.field(1) : b.field(0), Dim > 2 ? b.field(2) : b.field(0)},
-        r2(b.field(F::r2)),
-        vx(b.field(F::vx)),
-        h(b.field(F::h)),
-        h_inv(b.field(F::h_inv)),
-        grad_norm(b.field(F::grad_norm)),
-        m(b.field(F::m)),
-        rho(b.field(F::rho)),
-        c(b.field(F::c)),
-        pressure_term(b.field(F::pressure_term)),
-        visc_scale(b.field(F::visc_scale)),
-        p(b.field(F::p)),
-        u(b.field(F::u)),
-        partner(b.partner.data()) {}
+  explicit PairColumns(PairBuffer<Dim>& b) : base(b.storage.data()), partner(b.partner.data()) {}
+
+  double* column(int f) const { return base + static_cast<std::size_t>(f) * F::kStride; }
+  double* dx(int d) const { return column(d < Dim ? d : 0); }
+  double* r2() const { return column(F::r2); }
+  double* vx() const { return column(F::vx); }
+  double* h() const { return column(F::h); }
 
   // Collects the candidates of particle a that interact with it (|x_ab| < support max(h_a,
-  // h_b), x_ab != 0) into slots 0..n-1 and returns n. Branch-free compaction: every candidate is
-  // written at slot n and n advances only for an interacting one. About a third of the listed
-  // candidates (the skin, the max(h_a, h_b) rule) fail the test in no predictable order; a
-  // branch on it mispredicted so often that this copy loop cost more than the SIMD sum after
-  // it. The lines of the candidates a few ahead are prefetched (they lie scattered over a few
-  // cell rows).
+  // h_b), x_ab != 0) into slots 0..n-1 and returns n; at most kChunk candidates. Branch-free
+  // compaction: every candidate is written at slot n and n advances only for an interacting
+  // one. About a third of the listed candidates (the skin, the max(h_a, h_b) rule) fail the
+  // test in no predictable order; a branch on it mispredicted so often that this copy loop cost
+  // more than the SIMD sum after it. The lines of the candidates a few ahead are prefetched
+  // (they lie scattered over a few cell rows).
   template <bool Conduction, typename Separation>
   std::size_t collect(const ForceSource<Dim>& a, std::span<const std::uint32_t> candidates,
                       std::span<const ForceSource<Dim>> src, const Separation& separation,
                       double support2) const {
     std::size_t n = 0;
     const std::size_t count = candidates.size();
+    double* const col = base;
+    constexpr std::size_t S = F::kStride;
     for (std::size_t k = 0; k < count; ++k) {
       if (k + kPrefetchAhead < count) {
         const ForceSource<Dim>* ahead = &src[candidates[k + kPrefetchAhead]];
@@ -233,20 +217,21 @@ struct PairColumns {
       const double r2_ab = x_ab.squaredNorm();
       const double h_max = std::max(a.side.h, b.side.h);
       const bool interacts = (r2_ab < support2 * h_max * h_max) & (r2_ab != 0.0);
-      for (int d = 0; d < Dim; ++d) dx[d][n] = x_ab[d];
-      r2[n] = r2_ab;
-      vx[n] = (a.v - b.v).dot(x_ab);
-      h[n] = b.side.h;
-      h_inv[n] = b.side.h_inv;
-      grad_norm[n] = b.side.grad_norm;
-      m[n] = b.side.m;
-      rho[n] = b.side.rho;
-      c[n] = b.side.c;
-      pressure_term[n] = b.side.pressure_term;
-      visc_scale[n] = b.side.visc_scale;
+      double* const slot = col + n;
+      for (int d = 0; d < Dim; ++d) slot[d * S] = x_ab[d];
+      slot[F::r2 * S] = r2_ab;
+      slot[F::vx * S] = (a.v - b.v).dot(x_ab);
+      slot[F::h * S] = b.side.h;
+      slot[F::h_inv * S] = b.side.h_inv;
+      slot[F::grad_norm * S] = b.side.grad_norm;
+      slot[F::m * S] = b.side.m;
+      slot[F::rho * S] = b.side.rho;
+      slot[F::c * S] = b.side.c;
+      slot[F::pressure_term * S] = b.side.pressure_term;
+      slot[F::visc_scale * S] = b.side.visc_scale;
       if constexpr (Conduction) {
-        p[n] = b.side.p;
-        u[n] = b.side.u;
+        slot[F::p * S] = b.side.p;
+        slot[F::u * S] = b.side.u;
       }
       partner[n] = j;
       n += interacts ? 1 : 0;
@@ -257,18 +242,20 @@ struct PairColumns {
   // The neighbour's side of slot k.
   template <bool Conduction>
   PairSide side(std::size_t k) const {
+    constexpr std::size_t S = F::kStride;
+    const double* const slot = base + k;
     PairSide sb;
-    sb.h = h[k];
-    sb.h_inv = h_inv[k];
-    sb.grad_norm = grad_norm[k];
-    sb.m = m[k];
-    sb.rho = rho[k];
-    sb.c = c[k];
-    sb.pressure_term = pressure_term[k];
-    sb.visc_scale = visc_scale[k];
+    sb.h = slot[F::h * S];
+    sb.h_inv = slot[F::h_inv * S];
+    sb.grad_norm = slot[F::grad_norm * S];
+    sb.m = slot[F::m * S];
+    sb.rho = slot[F::rho * S];
+    sb.c = slot[F::c * S];
+    sb.pressure_term = slot[F::pressure_term * S];
+    sb.visc_scale = slot[F::visc_scale * S];
     if constexpr (Conduction) {
-      sb.p = p[k];
-      sb.u = u[k];
+      sb.p = slot[F::p * S];
+      sb.u = slot[F::u * S];
     }
     return sb;
   }
@@ -288,29 +275,33 @@ void force_gather(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourList
 #pragma omp parallel
   {
     PairBuffer<Dim>& buffer = buffers[static_cast<std::size_t>(omp_get_thread_num())];
+    const PairColumns<Dim> col(buffer);
 #pragma omp for schedule(dynamic, 64)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
       const ForceSource<Dim>& a = src[i];
       const auto neighbours = list.of(static_cast<std::size_t>(i));
-      buffer.reserve(neighbours.size() + F::kLanes);
-      const PairColumns<Dim> col(buffer);
-      std::size_t n =
-          col.template collect<Form::conduction>(a, neighbours, src, separation, support2);
-      n = buffer.pad(n, 4.0 * support2 * a.side.h * a.side.h);
       const PairSide sa = a.side;
       double a0 = 0.0, a1 = 0.0, a2 = 0.0, du_dt = 0.0, v_max = sa.c;
-      const double* d0 = col.dx[0];
-      const double* d1 = col.dx[1];
-      const double* d2 = col.dx[2];
+      for (std::size_t first = 0; first < neighbours.size(); first += F::kChunk) {
+        const auto chunk =
+            neighbours.subspan(first, std::min(F::kChunk, neighbours.size() - first));
+        std::size_t n = col.template collect<Form::conduction>(a, chunk, src, separation, support2);
+        n = buffer.pad(n, 4.0 * support2 * a.side.h * a.side.h);
+        const double* d0 = col.dx(0);
+        const double* d1 = col.dx(1);
+        const double* d2 = col.dx(2);
+        const double* r2s = col.r2();
+        const double* vxs = col.vx();
 #pragma omp simd reduction(+ : a0, a1, a2, du_dt) reduction(max : v_max)
-      for (std::size_t k = 0; k < n; ++k) {
-        const PairSide sb = col.template side<Form::conduction>(k);
-        const PairScalars s = pair_interaction<K, Form>(sa, sb, col.r2[k], col.vx[k], coefficients);
-        a0 -= s.radial * d0[k];
-        if constexpr (Dim > 1) a1 -= s.radial * d1[k];
-        if constexpr (Dim > 2) a2 -= s.radial * d2[k];
-        du_dt += s.du_dt;
-        v_max = std::max(v_max, s.v_sig);
+        for (std::size_t k = 0; k < n; ++k) {
+          const PairSide sb = col.template side<Form::conduction>(k);
+          const PairScalars s = pair_interaction<K, Form>(sa, sb, r2s[k], vxs[k], coefficients);
+          a0 -= s.radial * d0[k];
+          if constexpr (Dim > 1) a1 -= s.radial * d1[k];
+          if constexpr (Dim > 2) a2 -= s.radial * d2[k];
+          du_dt += s.du_dt;
+          v_max = std::max(v_max, s.v_sig);
+        }
       }
       Vec<Dim> acc;
       acc[0] = a0;
@@ -340,10 +331,11 @@ void force_symmetric(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourL
     p.dudt[i] = 0.0;
     v_sig[i] = src[i].side.c;
   }
+  const PairColumns<Dim> col(buffer);
   for (std::size_t i = 0; i < n_active; ++i) {
     const ForceSource<Dim>& a = src[i];
     const auto neighbours = list.of(i);
-    buffer.reserve(neighbours.size() + F::kLanes);
+    if (buffer.index.size() < neighbours.size()) buffer.index.resize(2 * neighbours.size());
     // The upper half of the row, by index alone (no neighbour data read for the lower half).
     std::uint32_t* const upper = buffer.index.data();
     std::size_t n_upper = 0;
@@ -351,45 +343,47 @@ void force_symmetric(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourL
       upper[n_upper] = j;
       n_upper += j > i ? 1 : 0;
     }
-    const PairColumns<Dim> col(buffer);
-    const std::size_t n_pairs = col.template collect<Form::conduction>(
-        a, std::span<const std::uint32_t>(upper, n_upper), src, separation, support2);
-    const std::size_t n = buffer.pad(n_pairs, 4.0 * support2 * a.side.h * a.side.h);
-    // The pair results of j's side go back into the buffer (radial into r2, du_b into vx, v_sig
-    // into h: each slot is read before it is written).
     const PairSide sa = a.side;
     double a0 = 0.0, a1 = 0.0, a2 = 0.0, du_dt = 0.0, v_max = 0.0;
-    const double* d0 = col.dx[0];
-    const double* d1 = col.dx[1];
-    const double* d2 = col.dx[2];
-    double* const r2s = col.r2;
-    double* const vxs = col.vx;
-    double* const hs = col.h;
-    const std::uint32_t* const js = col.partner;
+    for (std::size_t first = 0; first < n_upper; first += F::kChunk) {
+      const std::size_t n_pairs = col.template collect<Form::conduction>(
+          a, std::span<const std::uint32_t>(upper + first, std::min(F::kChunk, n_upper - first)),
+          src, separation, support2);
+      const std::size_t n = buffer.pad(n_pairs, 4.0 * support2 * a.side.h * a.side.h);
+      // The pair results of j's side go back into the buffer (radial into r2, du_b into vx,
+      // v_sig into h: each slot is read before it is written).
+      const double* d0 = col.dx(0);
+      const double* d1 = col.dx(1);
+      const double* d2 = col.dx(2);
+      double* const r2s = col.r2();
+      double* const vxs = col.vx();
+      double* const hs = col.h();
+      const std::uint32_t* const js = col.partner;
 #pragma omp simd reduction(+ : a0, a1, a2, du_dt) reduction(max : v_max)
-    for (std::size_t k = 0; k < n; ++k) {
-      const PairSide sb = col.template side<Form::conduction>(k);
-      const PairBoth s = pair_interaction_both<K, Form>(sa, sb, r2s[k], vxs[k], coefficients);
-      const double radial_a = sb.m * s.radial;
-      a0 -= radial_a * d0[k];
-      if constexpr (Dim > 1) a1 -= radial_a * d1[k];
-      if constexpr (Dim > 2) a2 -= radial_a * d2[k];
-      du_dt += sb.m * s.du_a;
-      v_max = std::max(v_max, s.v_sig);
-      r2s[k] = sa.m * s.radial;
-      vxs[k] = sa.m * s.du_b;
-      hs[k] = s.v_sig;
-    }
-    for (std::size_t k = 0; k < n_pairs; ++k) {
-      const std::uint32_t j = js[k];
-      if (j >= n_active) continue;
-      Vec<Dim> x_ab;
-      x_ab[0] = d0[k];
-      if constexpr (Dim > 1) x_ab[1] = d1[k];
-      if constexpr (Dim > 2) x_ab[2] = d2[k];
-      p.a[j] += r2s[k] * x_ab;
-      p.dudt[j] += vxs[k];
-      v_sig[j] = std::max(v_sig[j], hs[k]);
+      for (std::size_t k = 0; k < n; ++k) {
+        const PairSide sb = col.template side<Form::conduction>(k);
+        const PairBoth s = pair_interaction_both<K, Form>(sa, sb, r2s[k], vxs[k], coefficients);
+        const double radial_a = sb.m * s.radial;
+        a0 -= radial_a * d0[k];
+        if constexpr (Dim > 1) a1 -= radial_a * d1[k];
+        if constexpr (Dim > 2) a2 -= radial_a * d2[k];
+        du_dt += sb.m * s.du_a;
+        v_max = std::max(v_max, s.v_sig);
+        r2s[k] = sa.m * s.radial;
+        vxs[k] = sa.m * s.du_b;
+        hs[k] = s.v_sig;
+      }
+      for (std::size_t k = 0; k < n_pairs; ++k) {
+        const std::uint32_t j = js[k];
+        if (j >= n_active) continue;
+        Vec<Dim> x_ab;
+        x_ab[0] = d0[k];
+        if constexpr (Dim > 1) x_ab[1] = d1[k];
+        if constexpr (Dim > 2) x_ab[2] = d2[k];
+        p.a[j] += r2s[k] * x_ab;
+        p.dudt[j] += vxs[k];
+        v_sig[j] = std::max(v_sig[j], hs[k]);
+      }
     }
     Vec<Dim> acc;
     acc[0] = a0;
