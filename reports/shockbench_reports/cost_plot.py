@@ -54,8 +54,10 @@ def plot_accuracy_cost(panels, colours, ylabel, title, out_png, xlabel="wall tim
         frameon=False,
         bbox_to_anchor=(0.5, 1 - 0.4 / height),
     )
+    # The left margin holds the y label beside tick labels as wide as "5 x 10^-3" (at 0.8 inch
+    # the label's first letters were cut off at the figure's edge).
     fig.subplots_adjust(
-        left=0.8 / width, right=0.98, bottom=0.55 / height, top=1 - (top + 0.3) / height, wspace=0.3, hspace=0.5
+        left=1.05 / width, right=0.98, bottom=0.55 / height, top=1 - (top + 0.3) / height, wspace=0.36, hspace=0.5
     )
     return style.save(fig, out_png)
 
