@@ -15,26 +15,23 @@ add_custom_command(
   COMMENT "Embedding case, variant and gate files" VERBATIM)
 target_sources(shockbench_verification PRIVATE ${embedded_cpp})
 
-# Provenance recorded in every output: the commit (read at configure time; the README's commands
-# configure before each build) and the flags the hot loops were built with.
-execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE shockbench_commit OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET RESULT_VARIABLE git_status)
-if(NOT git_status EQUAL 0)
-  set(shockbench_commit "unknown")
-endif()
-execute_process(COMMAND git status --porcelain --untracked-files=no
-                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE git_dirty ERROR_QUIET)
-if(git_dirty)
-  string(APPEND shockbench_commit "-dirty")
-endif()
+# Provenance recorded in every output: the commit, read at every build (a commit read when
+# CMake configured went stale with each commit built without configuring again), and the flags
+# the hot loops were built with.
+set(commit_header ${CMAKE_CURRENT_BINARY_DIR}/generated/shockbench_commit.hpp)
+add_custom_target(shockbench_commit
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${commit_header} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${PROJECT_SOURCE_DIR}/cmake/BuildCommit.cmake
+  BYPRODUCTS ${commit_header} VERBATIM)
+add_dependencies(shockbench_verification shockbench_commit)
+target_include_directories(shockbench_verification PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
 set(shockbench_flags "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}} -fno-math-errno")
 if(SHOCKBENCH_NATIVE)
   string(APPEND shockbench_flags " -march=native")
 endif()
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/build_info.cpp PROPERTIES
-  COMPILE_DEFINITIONS "SHOCKBENCH_GIT_COMMIT=\"${shockbench_commit}\";SHOCKBENCH_BUILD_FLAGS=\"${shockbench_flags}\"")
+  COMPILE_DEFINITIONS "SHOCKBENCH_BUILD_FLAGS=\"${shockbench_flags}\"")
 target_link_libraries(shockbench_verification PUBLIC shockbench_solver shockbench_reference
                       CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp)
 

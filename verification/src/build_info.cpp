@@ -1,6 +1,8 @@
 #include <fstream>
 #include <thread>
 
+#include "shockbench_commit.hpp"
+
 #include <shockbench/verification/build_info.hpp>
 
 namespace shockbench::verification {

@@ -5,7 +5,7 @@
 
 namespace shockbench::verification {
 
-std::string git_commit();   // at configure time; "-dirty" if the tree had changes
+std::string git_commit();   // at build time; "-dirty" if tracked files had changes
 std::string build_flags();  // compiler, version and the flags of the hot loops
 std::string code_version();
 // "<CPU model>, <n> cores" from /proc/cpuinfo (or "unknown").
