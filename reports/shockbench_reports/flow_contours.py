@@ -49,7 +49,10 @@ def draw_run(run_dir, ax_contour, ax_scatter):
                        colors="k", linewidths=0.5)
     run = read_json(os.path.join(run_dir, "run.json")) if os.path.exists(
         os.path.join(run_dir, "run.json")) else {}
-    label = f"{run.get('case', os.path.basename(run_dir))}, resolution {run.get('resolution', '?')}"
+    resolution = run.get("resolution", "?")
+    if isinstance(resolution, (int, float)):
+        resolution = f"{resolution:g}"  # 80, not 80.0
+    label = f"{run.get('case', os.path.basename(run_dir))}, resolution {resolution}"
     ax_contour.set_title(f"{label}: {LEVELS} density contours", fontsize=9)
     snapshots = find_snapshots(run_dir)
     if snapshots:
