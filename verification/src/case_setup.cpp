@@ -233,7 +233,10 @@ PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& re
   s.metrics = read_metrics(p);
 
   out.regularization = read_regularization<Dim>(p, s.scheme.kernel, s.scheme.eta, s.resolution);
-  s.options.defer_removals = !out.regularization.has_value();  // simulation.hpp says why
+  // Regularized runs remove at once (simulation.hpp says why); Run:defer_removals: false makes
+  // any run do so.
+  s.options.defer_removals =
+      p.flag("Run", "defer_removals", true) && !out.regularization.has_value();
   if (s.problem == "sod") out.initial = sod_initial<Dim>(p, s);
   if (s.problem == "sedov") out.initial = sedov_initial<Dim>(p, s, out.regularization.has_value());
   if (s.problem == "noh") out.initial = noh_initial<Dim>(p, s);

@@ -1,0 +1,29 @@
+// What prepare_case makes of the run options a case or an override sets.
+
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <shockbench/verification/case_library.hpp>
+#include <shockbench/verification/case_setup.hpp>
+
+namespace shockbench::verification {
+namespace {
+
+// Outflow removals wait for a rebuild by default; a run that regularizes removes at once
+// (simulation.hpp), and so does any run with Run:defer_removals=false.
+TEST(CaseSetup, OutflowRemovalsWaitUnlessTheRunRegularizesOrTheKeySaysNo) {
+  const CaseLibrary library = CaseLibrary::embedded();
+  const auto defers = [&](const std::string& variant, std::vector<std::string> overrides) {
+    const CaseRequest request{"wedge", 2, 20.0, variant, std::move(overrides)};
+    return prepare_case<2>(library, request).settings.options.defer_removals;
+  };
+  EXPECT_TRUE(defers("standard", {}));
+  EXPECT_FALSE(defers("standard", {"Run:defer_removals=false"}));
+  EXPECT_TRUE(defers("standard", {"Run:defer_removals=true"}));
+  EXPECT_FALSE(defers("rsph", {}));
+}
+
+}  // namespace
+}  // namespace shockbench::verification
