@@ -140,7 +140,7 @@ void Simulation<Dim>::make_boundary_blocks(StepReport& report) {
     std::function<bool(const Vec<Dim>&)> in_the_fluid = [this](const Vec<Dim>& x) {
       if (spec_.walls.beyond_a_wall(x)) return false;
       if constexpr (Dim == 2) {
-        if (inside_any(spec_.bodies, x)) return false;
+        if (inside_any(std::span<const BodyOutline>(outlines_), x)) return false;
       }
       return true;
     };

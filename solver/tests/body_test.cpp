@@ -113,10 +113,14 @@ TEST(Body, InsideAnyIsTheUnionOfTheBodies) {
   EXPECT_TRUE(inside_any(bodies, Vec<2>(0.1, 0.1)));
   EXPECT_TRUE(inside_any(bodies, Vec<2>(3.1, -0.1)));
   EXPECT_FALSE(inside_any(bodies, Vec<2>(1.5, 0.0)));
-  EXPECT_FALSE(inside_any({}, Vec<2>(0.0, 0.0)));
+  EXPECT_FALSE(inside_any(std::span<const Body>{}, Vec<2>(0.0, 0.0)));
+  EXPECT_FALSE(inside_any(std::span<const BodyOutline>{}, Vec<2>(0.0, 0.0)));
+  const std::vector<BodyOutline> outlines(bodies.begin(), bodies.end());
   for (int i = 0; i < 50; ++i) {
     const Vec<2> p(-1.5 + 0.11 * i, 0.37 - 0.013 * i);
     EXPECT_EQ(inside_any(bodies, p), inside(bodies[0], p) || inside(bodies[1], p)) << p.transpose();
+    EXPECT_EQ(inside_any(std::span<const BodyOutline>(outlines), p), inside_any(bodies, p))
+        << p.transpose();
   }
 }
 

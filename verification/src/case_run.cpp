@@ -232,8 +232,10 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
       sv::BodyPredicate<Dim> inside_body;
       if constexpr (Dim == 2) {
         if (prepared.flow) {
-          inside_body = [bodies = prepared.flow->bodies](const sv::Vec<2>& x) {
-            return sv::inside_any(bodies, x);
+          const auto& bodies = prepared.flow->bodies;
+          inside_body = [outlines = std::vector<sv::BodyOutline>(bodies.begin(), bodies.end())](
+                            const sv::Vec<2>& x) {
+            return sv::inside_any(std::span<const sv::BodyOutline>(outlines), x);
           };
         }
       }

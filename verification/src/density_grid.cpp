@@ -41,10 +41,11 @@ DensityGrid density_grid(const solver::ParticleSet<2>& p, std::size_t n,
     }
   }
   g.rho.assign(nx * ny, std::numeric_limits<double>::quiet_NaN());
+  const std::vector<solver::BodyOutline> outlines(bodies.begin(), bodies.end());
   for (std::size_t j = 0; j < ny; ++j) {
     for (std::size_t k = 0; k < nx; ++k) {
       const solver::Vec<2> c(x0 + (double(k) + 0.5) * dx, y0 + (double(j) + 0.5) * dy);
-      const bool solid = solver::inside_any(bodies, c);
+      const bool solid = solver::inside_any(std::span<const solver::BodyOutline>(outlines), c);
       const std::size_t at = j * nx + k;
       if (!solid && den[at] > 0.0) g.rho[at] = num[at] / den[at];
     }

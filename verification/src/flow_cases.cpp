@@ -76,8 +76,9 @@ FlowSetup flow_setup(ParameterSet& p, const sv::Scheme& scheme,
   const double u = g.p1 / ((g.gamma - 1.0) * g.rho1);
   const double speed = g.mach * cs;
   auto& particles = out.initial.particles;
+  const sv::BodyOutline body(g.bodies.front());
   for (const auto& x : lattice.positions) {
-    if (sv::inside(g.bodies.front(), x)) continue;
+    if (body.locate(x).inside) continue;
     const std::size_t i = particles.size();
     particles.resize(i + 1);
     particles.x[i] = x;

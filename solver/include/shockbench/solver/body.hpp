@@ -84,11 +84,19 @@ class BodyOutline {
   std::vector<std::uint8_t> start_vertex_, end_vertex_;
 };
 
+// One-off tests (each builds the body's outline). A loop over many points builds the outlines
+// once and asks them.
 inline bool inside(const Body& body, const Vec<2>& p) {
   return locate(body, p).inside;
 }
 
 // True if p lies inside any of the bodies.
+inline bool inside_any(std::span<const BodyOutline> outlines, const Vec<2>& p) {
+  for (const auto& o : outlines) {
+    if (o.locate(p).inside) return true;
+  }
+  return false;
+}
 inline bool inside_any(std::span<const Body> bodies, const Vec<2>& p) {
   for (const auto& b : bodies) {
     if (inside(b, p)) return true;
