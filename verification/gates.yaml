@@ -250,9 +250,10 @@
   reason: "the integrator never changes masses and the scatter's own drift (2e-16) is booked apart; measured 0"
 
 # The oblique wedge (issue 6): M = 3, theta = 20 deg, beta_exact = 37.764 deg (NACA 1135 weak
-# branch, reference::ObliqueShock), p2/p1 = 3.771, rho2/rho1 = 2.418. Measured 2026-12-20, with
-# departures at the exits (outflow.hpp). Resolution 50 runs in ~15 s of one core (accuracy); the
-# middle of the ladder, 100, in ~2 minutes (slow); 200 in ~14 minutes.
+# branch, reference::ObliqueShock), p2/p1 = 3.771, rho2/rho1 = 2.418. Measured 2026-12-21, with
+# departures at the exits (outflow.hpp) and removals at once (the case file says why). Resolution
+# 50 runs in ~10 s of one core (accuracy); the middle of the ladder, 100, in ~65 s (slow); 200 in
+# ~8 minutes.
 - id: wedge-2d-beta-50
   case: wedge
   dim: 2
@@ -290,7 +291,7 @@
   quantity: conservation
   metric: mass
   max: 1.0e-12
-  reason: "M - M0 = inflow - outflow (boundary_spec.hpp) to round-off; measured 1.2e-14"
+  reason: "M - M0 = inflow - outflow (boundary_spec.hpp) to round-off; measured 1.0e-14"
 
 - id: wedge-2d-energy-balance-50
   case: wedge
@@ -356,7 +357,7 @@
   absolute: true
   max: 1.0
   label: slow
-  reason: "|error| at 200 / at 100; measured 0.0768 / 0.0857 = 0.90 (1.08 with copies at the exits, whose seam piled the flow up at 200)"
+  reason: "|error| at 200 / at 100; measured 0.0764 / 0.0857 = 0.89 (1.08 with copies at the exits, whose seam piled the flow up at 200; 1.07 with removals waiting for a rebuild)"
 
 # Regularized SPH on the wedge (issue 7): rsph at 50, its lattice reaching 3 coarse spacings past
 # the right exit (case_run.cpp). Measured 2026-12-20 with departures at the exits: beta -0.217 deg,
@@ -396,7 +397,7 @@
 
 # The wedge sweep (issue 6): M = 3 at theta = 10, 15, 25, 30 deg and M = 2 at 10, 15, 20 deg, each at
 # resolution 50 (~15-40 s of one core). Exact beta from reference::ObliqueShock, weak branch:
-# M3: 27.383, 32.240, 44.136, 52.014; M2: 39.314, 45.344, 53.423 deg. Measured 2026-12-20. M = 2,
+# M3: 27.383, 32.240, 44.136, 52.014; M2: 39.314, 45.344, 53.423 deg. Measured 2026-12-21. M = 2,
 # theta = 25 deg is past theta_max (22.97 deg): the harness reports the stand-off instead.
 
 - id: wedge-2d-beta-50-m3-theta10
@@ -408,7 +409,7 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "M = 3, theta = 10 deg, beta_exact = 27.383 deg; measured +0.0085 deg at 50, margin 0.49 deg"
+  reason: "M = 3, theta = 10 deg, beta_exact = 27.383 deg; measured +0.008 deg at 50, margin 0.49 deg"
 
 - id: wedge-2d-beta-50-m3-theta15
   case: wedge
@@ -419,7 +420,7 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "M = 3, theta = 15 deg, beta_exact = 32.24 deg; measured +0.019 deg at 50, margin 0.48 deg"
+  reason: "M = 3, theta = 15 deg, beta_exact = 32.24 deg; measured +0.024 deg at 50, margin 0.48 deg"
 
 - id: wedge-2d-beta-50-m3-theta25
   case: wedge
@@ -463,7 +464,7 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "M = 2, theta = 20 deg, beta_exact = 53.423 deg; measured +0.067 deg at 50, margin 0.43 deg"
+  reason: "M = 2, theta = 20 deg, beta_exact = 53.423 deg; measured +0.066 deg at 50, margin 0.43 deg"
 
 - id: wedge-2d-detached-50-m2-theta25
   case: wedge
@@ -488,9 +489,9 @@
 
 # The Mach 3 wind tunnel with a step (issue 6): the pressure in the step's lower corner at t = 4
 # against the Rayleigh pitot ratio p02/p1 = 12.061 (NACA 1135 eq. 100, M = 3, gamma = 1.4).
-# Measured 2026-12-20 with departures at the exits: 11.73 (-2.75%) at 40, 11.95 (-0.91%) at 80,
-# the middle of the ladder, 11.95 (-0.89%) at 160 (with copies: -3.1%, -1.06%, -0.13%); the 80
-# run takes ~3.5 minutes of one core (slow).
+# Measured 2026-12-20 with departures at the exits and removals waiting for a rebuild: 11.75
+# (-2.58%) at 40, 11.88 (-1.48%) at 80, the middle of the ladder, 11.98 (-0.68%) at 160 (with
+# copies: -3.1%, -1.06%, -0.13%); the 80 run takes ~2.7 minutes of one core (slow).
 - id: windtunnel-step-2d-pitot-80
   case: windtunnel-step
   dim: 2
@@ -500,7 +501,7 @@
   absolute: true
   max: 0.05
   label: slow
-  reason: "corner pressure within 5% of the pitot value 12.06; measured 11.95 (-0.91%), margin 4.1%"
+  reason: "corner pressure within 5% of the pitot value 12.06; measured 11.88 (-1.48%), margin 3.5%"
 
 - id: windtunnel-step-2d-mass-balance-80
   case: windtunnel-step
@@ -510,7 +511,7 @@
   metric: mass
   max: 1.0e-12
   label: slow
-  reason: "M - M0 = inflow - outflow to round-off; measured 2.4e-14"
+  reason: "M - M0 = inflow - outflow to round-off; measured 1.8e-14"
 
 # Regularization interval N_reg (issue 7): rsph on Sod at 400 with N_reg = 1, 2, 5, 10, 20 (the
 # report plots L1 and the contact width against N_reg). Contact width x(10%) - x(90%) of the

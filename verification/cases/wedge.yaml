@@ -18,6 +18,11 @@ Case:
   margin_rows: 5         # outflow margin beyond the exit faces, in lattice rows
   departure_mach: 0.1    # exits: particles leaving faster than 0.1 c move on as ghosts (outflow.hpp); < 0: copies only
   exit_pressure: free    # free, or exact: subsonic departures take the exact solution's pressure (the far field)
+Run:
+  # Outflow particles are removed at once, not at the next rebuild (simulation.hpp): a particle
+  # waiting beyond the top exit stays under the forces where it would have departed, and moved
+  # the shock at the exit enough that the angle error at 1/200 (0.097 deg) exceeded 1/100's.
+  defer_removals: false
 Resolution:
   default: 50            # particles per unit length (lattice spacing 1 / resolution)
   ladder_2d: [50, 100, 200]

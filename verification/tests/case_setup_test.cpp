@@ -12,17 +12,21 @@ namespace shockbench::verification {
 namespace {
 
 // Outflow removals wait for a rebuild by default; a run that regularizes removes at once
-// (simulation.hpp), and so does any run with Run:defer_removals=false.
+// (simulation.hpp), and so does any run with Run:defer_removals=false: the wedge's case file says
+// so, since waiting particles at its subsonic top exit moved the shock.
 TEST(CaseSetup, OutflowRemovalsWaitUnlessTheRunRegularizesOrTheKeySaysNo) {
   const CaseLibrary library = CaseLibrary::embedded();
-  const auto defers = [&](const std::string& variant, std::vector<std::string> overrides) {
-    const CaseRequest request{"wedge", 2, 20.0, variant, std::move(overrides)};
+  const auto defers = [&](const std::string& name, const std::string& variant,
+                          std::vector<std::string> overrides) {
+    const CaseRequest request{name, 2, 20.0, variant, std::move(overrides)};
     return prepare_case<2>(library, request).settings.options.defer_removals;
   };
-  EXPECT_TRUE(defers("standard", {}));
-  EXPECT_FALSE(defers("standard", {"Run:defer_removals=false"}));
-  EXPECT_TRUE(defers("standard", {"Run:defer_removals=true"}));
-  EXPECT_FALSE(defers("rsph", {}));
+  EXPECT_TRUE(defers("windtunnel-step", "standard", {}));
+  EXPECT_FALSE(defers("windtunnel-step", "standard", {"Run:defer_removals=false"}));
+  EXPECT_FALSE(defers("windtunnel-step", "rsph", {}));
+  EXPECT_FALSE(defers("wedge", "standard", {}));
+  EXPECT_TRUE(defers("wedge", "standard", {"Run:defer_removals=true"}));
+  EXPECT_FALSE(defers("wedge", "rsph", {"Run:defer_removals=true"}));
 }
 
 }  // namespace
