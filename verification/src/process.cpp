@@ -1,5 +1,7 @@
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <iostream>
 #include <stdexcept>
 
 #include <fcntl.h>
@@ -56,6 +58,13 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
   if (::pipe2(exec_fds, O_CLOEXEC) != 0) {
     throw std::runtime_error(std::string("run_process: pipe: ") + std::strerror(errno));
   }
+  // What we wrote before the child starts must come out before what it writes: the child
+  // shares our standard output and error, and exec discards its copy of our buffers. Without
+  // this, a summary written to a file or pipe (fully buffered) came out after the report
+  // script's lines, cut mid-line where the buffer was full.
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error(std::string("run_process: fork: ") + std::strerror(errno));
   if (pid == 0) {

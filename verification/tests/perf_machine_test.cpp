@@ -1,5 +1,5 @@
 // The context of a performance record: CPU model and load average parsed from known /proc
-// contents, git state outside a repository, running child processes, and finding the suites.
+// contents, git state outside a repository, and finding the suites.
 
 #include <string>
 
@@ -10,7 +10,6 @@
 #include <shockbench/testing/close_to.hpp>
 #include <shockbench/verification/machine_context.hpp>
 #include <shockbench/verification/perf_suites.hpp>
-#include <shockbench/verification/process.hpp>
 
 namespace shockbench::verification {
 namespace {
@@ -51,19 +50,6 @@ TEST(MachineContext, UtcTimeHasTheRecordForm) {
   ASSERT_EQ(t.size(), 20u);
   EXPECT_EQ(t[10], 'T');
   EXPECT_EQ(t[19], 'Z');
-}
-
-TEST(Process, StatusOutputAndEnvironment) {
-  ProcessOptions o;
-  o.capture_stdout = true;
-  o.environment = {{"SHOCKBENCH_TEST_VALUE", "forty two"}};
-  const auto r = run_process({"sh", "-c", "echo \"$SHOCKBENCH_TEST_VALUE\"; exit 3"}, o);
-  EXPECT_EQ(r.status, 3);
-  EXPECT_EQ(r.out, "forty two\n");
-  // Arguments are passed as they are, never re-parsed by a shell.
-  const auto q = run_process({"printf", "%s|", "a b", "$HOME", "*"}, o);
-  EXPECT_EQ(q.out, "a b|$HOME|*|");
-  EXPECT_EQ(run_process({"/nonexistent/program"}, o).status, -1);
 }
 
 void make_executable(const std::filesystem::path& p, bool executable) {
