@@ -70,9 +70,7 @@ struct SimulationOptions {
   // Off: every particle beyond an exit plane is removed at the start of the next step. Runs
   // that regularize turn it off: with waiting particles transferred onto the lattice the
   // wedge's plateau under rsph came out -2.7% instead of -0.5% (resolution 50; not explained).
-  // The wedge case turns it off too (Run: defer_removals in its case file): a waiting particle
-  // stays under the forces where it would have departed, and at the subsonic top exit that
-  // moved the shock enough that the angle error at 1/200 exceeded the one at 1/100.
+  // A case can turn it off (Run: defer_removals); the wedge's case file does, and says why.
   bool defer_removals = true;
 };
 
