@@ -83,6 +83,191 @@
   max: 0.0
   reason: "particle masses never change: mass is exact"
 
+- id: sod-1d-star-density-800
+  case: sod
+  dim: 1
+  resolution: 800
+  quantity: metric
+  metric: star_density_error
+  absolute: true
+  max: 0.01
+  reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star density 0.4263; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+
+- id: sod-1d-star-pressure-800
+  case: sod
+  dim: 1
+  resolution: 800
+  quantity: metric
+  metric: star_pressure_error
+  absolute: true
+  max: 0.01
+  reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star pressure 0.3031; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+
+- id: sod-1d-star-velocity-800
+  case: sod
+  dim: 1
+  resolution: 800
+  quantity: metric
+  metric: star_velocity_error
+  absolute: true
+  max: 0.01
+  reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star velocity 0.9275; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+
+- id: sod-1d-shock-position-800
+  case: sod
+  dim: 1
+  resolution: 800
+  quantity: metric
+  metric: shock_position_error
+  absolute: true
+  max: 0.015
+  reason: "the right shock where the density falls through the mean of its sides, within 1.5% of the distance it has travelled; a shock 2% late fails"
+
+- id: sod-2d-density-L1-400
+  case: sod
+  dim: 2
+  resolution: 400
+  quantity: norm
+  field: rho
+  norm: L1
+  max: 6.5e-3
+  reason: "the finest 2D quick rung on the close-packed lattice; measured MEAS"
+
+- id: sod-2d-density-L1-order
+  case: sod
+  dim: 2
+  ladder: [100, 200, 400, 800]
+  quantity: order
+  field: rho
+  norm: L1
+  weighting: particle
+  min: 0.45
+  reason: "the cubic spline at eta = 1.2 on any 2D lattice keeps a self-similar error in the rarefaction (docs/method.md), so below first order; a lattice the kernel does not resolve under stretching (cubic, 0.38) fails; measured MEAS"
+
+- id: sod-2d-star-density-400
+  case: sod
+  dim: 2
+  resolution: 400
+  quantity: metric
+  metric: star_density_error
+  absolute: true
+  max: 0.01
+  reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star density 0.4263; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+
+- id: sod-2d-star-pressure-400
+  case: sod
+  dim: 2
+  resolution: 400
+  quantity: metric
+  metric: star_pressure_error
+  absolute: true
+  max: 0.01
+  reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star pressure 0.3031; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+
+- id: sod-2d-star-velocity-400
+  case: sod
+  dim: 2
+  resolution: 400
+  quantity: metric
+  metric: star_velocity_error
+  absolute: true
+  max: 0.01
+  reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star velocity 0.9275; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+
+- id: sod-2d-shock-position-400
+  case: sod
+  dim: 2
+  resolution: 400
+  quantity: metric
+  metric: shock_position_error
+  absolute: true
+  max: 0.015
+  reason: "the right shock where the density falls through the mean of its sides, within 1.5% of the distance it has travelled; a shock 2% late fails"
+
+- id: sod-3d-density-L1-128
+  case: sod
+  dim: 3
+  resolution: 128
+  quantity: norm
+  field: rho
+  norm: L1
+  max: 1.3e-2
+  reason: "the finest 3D quick rung on the body-centred lattice; measured MEAS"
+
+- id: sod-3d-density-L1-order
+  case: sod
+  dim: 3
+  ladder: [64, 128, 256]
+  quantity: order
+  field: rho
+  norm: L1
+  weighting: particle
+  min: 0.45
+  reason: "the cubic spline at eta = 1.2 on a 3D lattice keeps a self-similar error in the rarefaction (docs/method.md), so below first order; measured MEAS"
+
+- id: sod-3d-star-density-128
+  case: sod
+  dim: 3
+  resolution: 128
+  quantity: metric
+  metric: star_density_error
+  absolute: true
+  max: 0.01
+  reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star density 0.4263; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+
+- id: sod-3d-star-pressure-128
+  case: sod
+  dim: 3
+  resolution: 128
+  quantity: metric
+  metric: star_pressure_error
+  absolute: true
+  max: 0.01
+  reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star pressure 0.3031; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+
+- id: sod-3d-star-velocity-128
+  case: sod
+  dim: 3
+  resolution: 128
+  quantity: metric
+  metric: star_velocity_error
+  absolute: true
+  max: 0.01
+  reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star velocity 0.9275; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+
+- id: sod-3d-shock-position-128
+  case: sod
+  dim: 3
+  resolution: 128
+  quantity: metric
+  metric: shock_position_error
+  absolute: true
+  max: 0.015
+  reason: "the right shock where the density falls through the mean of its sides, within 1.5% of the distance it has travelled; a shock 2% late fails"
+
+- id: sod-3d-quintic-density-L1-order
+  case: sod
+  dim: 3
+  variant: quintic
+  ladder: [64, 128, 256]
+  quantity: order
+  field: rho
+  norm: L1
+  weighting: particle
+  min: 0.8
+  reason: "first order for a discontinuous solution: the M6 kernel resolves the stretched lattice; measured MEAS"
+
+- id: sod-3d-quintic-density-L1-128
+  case: sod
+  dim: 3
+  variant: quintic
+  resolution: 128
+  quantity: norm
+  field: rho
+  norm: L1
+  max: 8.0e-3
+  reason: "Phantom's 3D Sod at the same resolution (quintic, close-packed, hfact 1.0) gives 7.36e-3; measured MEAS"
+
 - id: sod-3d-binned-density-L1-vs-1d
   case: sod
   dim: 3
@@ -95,7 +280,7 @@
   ratio_dim: 1
   ratio_resolution: 64
   max: 2.0
-  reason: "a 3D tube on the 2:1 lattice is as good as 1D to within 2x; measured 2.913e-2 / 2.954e-2 = 0.986"
+  reason: "beside sod-3d-density-L1-128: a 3D tube is as good as 1D at the same resolution to within 2x; measured MEAS"
 
 - id: sedov-2d-shock-radius-128
   case: sedov

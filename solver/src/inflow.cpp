@@ -1,3 +1,4 @@
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -60,29 +61,25 @@ InflowBuffer<Dim>::InflowBuffer(const InflowSpec<Dim>& spec) : spec_(spec) {
   first_row_ = spec_.rows_joined;
   end_row_ = first_row_;
 
-  // Transverse grid points, in lattice order (lowest axis fastest), split by the parity of
-  // their index sum so a close-packed row can pick the points with an even total.
-  const bool parity = uses_parity(g.type, Dim);
+  // Transverse grid points, in lattice order (lowest axis fastest), split by the parity of the
+  // row's own grid index that keeps them (a parity lattice keeps half or fewer in each row).
   std::size_t points = 1;
   for (int k = 0; k < Dim; ++k) {
     if (k != axis) points *= g.rows[k];
   }
   for (std::size_t n = 0; n < points; ++n) {
     std::size_t rest = n;
-    std::size_t index_sum = 0;
+    std::array<std::size_t, Dim> index{};
     Vec<Dim> x = Vec<Dim>::Zero();
     for (int k = 0; k < Dim; ++k) {
       if (k == axis) continue;
-      const std::size_t i = rest % g.rows[k];
+      index[k] = rest % g.rows[k];
       rest /= g.rows[k];
-      index_sum += i;
-      x[k] = g.lo[k] + (static_cast<double>(i) + 0.5) * g.row_spacing[k];
+      x[k] = g.lo[k] + (static_cast<double>(index[k]) + 0.5) * g.row_spacing[k];
     }
-    if (parity) {
-      transverse_[index_sum % 2].push_back(x);
-    } else {
-      transverse_[0].push_back(x);
-      transverse_[1].push_back(x);
+    for (std::size_t parity = 0; parity < 2; ++parity) {
+      index[axis] = parity;
+      if (keeps_grid_point<Dim>(g.type, index)) transverse_[parity].push_back(x);
     }
   }
   extend_rows();
@@ -98,8 +95,8 @@ double InflowBuffer<Dim>::position_of(std::int64_t row) const {
   return face_ + sign_ * offset_of(row);
 }
 
-// Parity of the grid index along the axis that a close-packed row needs its transverse index
-// sum to match (total even): lower face, index -1 - row; upper face, rows + row.
+// Parity of the grid index along the axis of a row (which transverse points a parity lattice
+// keeps there): lower face, index -1 - row; upper face, rows + row.
 template <int Dim>
 int InflowBuffer<Dim>::parity_of(std::int64_t row) const {
   const std::int64_t index =

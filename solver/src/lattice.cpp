@@ -11,8 +11,9 @@ namespace shockbench::solver {
 LatticeType parse_lattice(std::string_view name) {
   if (name == "cubic") return LatticeType::cubic;
   if (name == "close_packed") return LatticeType::close_packed;
+  if (name == "body_centred") return LatticeType::body_centred;
   throw std::invalid_argument("lattice '" + std::string(name)
-                              + "' is unknown (allowed: cubic, close_packed)");
+                              + "' is unknown (allowed: cubic, close_packed, body_centred)");
 }
 
 std::string_view to_string(LatticeType type) {
@@ -21,6 +22,8 @@ std::string_view to_string(LatticeType type) {
       return "cubic";
     case LatticeType::close_packed:
       return "close_packed";
+    case LatticeType::body_centred:
+      return "body_centred";
   }
   return "unknown";
 }
@@ -33,6 +36,10 @@ double LatticeGeometry<Dim>::mean_spacing() const {
 template <int Dim>
 double LatticeGeometry<Dim>::nearest_neighbour_distance() const {
   if (!uses_parity(type, Dim)) return row_spacing.minCoeff();
+  if (type == LatticeType::body_centred) {
+    // Lattice vectors in grid units: 2 e_k, and (+-1, ..., +-1).
+    return std::min(2.0 * row_spacing.minCoeff(), row_spacing.norm());
+  }
   // Parity lattice vectors in grid units: 2 e_k, and e_j +- e_k (j != k).
   double best = 2.0 * row_spacing.minCoeff();
   for (int j = 0; j < Dim; ++j) {
@@ -58,6 +65,12 @@ Vec<Dim> nominal_row_spacing(LatticeType type, double spacing) {
   } else if constexpr (Dim == 3) {
     if (type == LatticeType::close_packed) {
       d = Vec<Dim>::Constant(spacing * std::pow(2.0, -1.0 / 3.0));  // 2 d^3 = spacing^3
+    }
+  }
+  if constexpr (Dim >= 2) {
+    if (type == LatticeType::body_centred) {
+      // 2^(Dim-1) d^Dim = spacing^Dim: one particle per 2^(Dim-1) grid points.
+      d = Vec<Dim>::Constant(spacing * std::pow(2.0, -(Dim - 1.0) / Dim));
     }
   }
   return d;
@@ -110,7 +123,7 @@ Lattice<Dim> make_lattice_with_rows(LatticeType type, const Vec<Dim>& lo, const 
     g.row_spacing[k] = (hi[k] - lo[k]) / static_cast<double>(rows[k]);
     grid_points *= rows[k];
   }
-  g.count = parity ? grid_points / 2 : grid_points;
+  g.count = grid_points / grid_points_per_particle(type, Dim);
   g.cell_volume = (hi - lo).prod() / static_cast<double>(g.count);
 
   Lattice<Dim> lattice;
@@ -122,7 +135,7 @@ Lattice<Dim> make_lattice_with_rows(LatticeType type, const Vec<Dim>& lo, const 
       i[k] = rest % rows[k];
       rest /= rows[k];
     }
-    if (parity && std::accumulate(i.begin(), i.end(), std::size_t{0}) % 2 != 0) continue;
+    if (!keeps_grid_point<Dim>(type, i)) continue;
     Vec<Dim> x;
     for (int k = 0; k < Dim; ++k) {
       x[k] = lo[k] + (static_cast<double>(i[k]) + 0.5) * g.row_spacing[k];

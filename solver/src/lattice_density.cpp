@@ -1,3 +1,4 @@
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -27,9 +28,15 @@ double summation(const Lattice<Dim>& lattice, KernelType kernel, double h) {
 
 template <int Dim>
 double lattice_summation_factor(KernelType kernel, LatticeType type, double eta, bool adaptive) {
+  // Whole rows at the nominal spacing, so the lattice's mean spacing is exactly 1 (rounded row
+  // counts over a fixed length would change h / spacing, and with it the factor).
   const double reach = support_of(kernel) * eta + 3.0;
-  const Vec<Dim> lo = Vec<Dim>::Constant(-reach), hi = Vec<Dim>::Constant(reach);
-  const Lattice<Dim> lattice = make_lattice<Dim>(type, lo, hi, 1.0);
+  const Vec<Dim> d = nominal_row_spacing<Dim>(type, 1.0);
+  std::array<std::size_t, Dim> rows{};
+  for (int k = 0; k < Dim; ++k) rows[k] = rows_for(type, Dim, 2.0 * reach, d[k]);
+  Vec<Dim> hi;
+  for (int k = 0; k < Dim; ++k) hi[k] = 0.5 * static_cast<double>(rows[k]) * d[k];
+  const Lattice<Dim> lattice = make_lattice_with_rows<Dim>(type, -hi, hi, rows);
   double s = summation(lattice, kernel, eta);
   if (adaptive) {
     for (int k = 0; k < 50; ++k) {  // a contraction: S changes h by S^(-1/d) ~ 1e-3

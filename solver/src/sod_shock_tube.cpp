@@ -26,7 +26,7 @@ void validate(const SodParams& q) {
   require_parameter(q.alpha >= 0.0, "SodParams.alpha", ">= 0", q.alpha);
   require_parameter(q.smoothing_width >= 0.0, "SodParams.smoothing_width", ">= 0",
                     q.smoothing_width);
-  const bool even = q.lattice == LatticeType::close_packed;
+  const bool even = uses_parity(q.lattice, 2);
   require_parameter(q.transverse_rows >= 1 && (!even || q.transverse_rows % 2 == 0),
                     "SodParams.transverse_rows", even ? "even and >= 2" : ">= 1",
                     q.transverse_rows);
@@ -47,7 +47,7 @@ template <int Dim>
 InitialConditions<Dim> sod_shock_tube(const SodParams& q) {
   validate(q);
   const LatticeType type = q.lattice;
-  const double cell_factor = uses_parity(type, Dim) ? 2.0 : 1.0;
+  const auto cell_factor = static_cast<double>(grid_points_per_particle(type, Dim));
   const double delta_left = 1.0 / q.resolution;
   const double delta_right = delta_left * std::pow(q.rho_left / q.rho_right, 1.0 / Dim);
   const Vec<Dim> d_left = nominal_row_spacing<Dim>(type, delta_left);

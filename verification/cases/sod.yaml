@@ -10,11 +10,11 @@ Case:
 Resolution:
   default: 400           # particles per unit length on the left (densest) lattice
   ladder_1d: [100, 200, 400, 800, 1600]
-  ladder_2d: [100, 200, 400]
+  ladder_2d: [100, 200, 400, 800]
   ladder_3d: [64, 128, 256]
   quick_1d: [100, 200, 400, 800]
-  quick_2d: [100]
-  quick_3d: [64]
+  quick_2d: [100, 200, 400]
+  quick_3d: [64, 128]
 InitialConditions:
   gamma: 1.4
   rho_left: 1.0
@@ -27,7 +27,13 @@ InitialConditions:
   x_diaphragm: 0.0
   x_max: 0.5
   lattice: cubic
-  transverse_rows: 8     # right-side rows across the periodic width (2D, 3D); > 2 x reach
+  # In 2D and 3D the lattices whose planes normal to x lie close together: a cubic lattice
+  # stretched by the rarefaction parts its planes until the kernel no longer resolves them and
+  # the pressure gradient along x is underestimated (docs/method.md, "Lattices under planar
+  # expansion").
+  lattice_2d: close_packed
+  lattice_3d: body_centred
+  transverse_rows: 16    # right-side rows across the periodic width (2D, 3D): wide enough for every variant's kernel
   x_faces: wall
 Metrics:
   profile: x             # norms of particles against the exact solution at their x; 2D/3D also binned in x

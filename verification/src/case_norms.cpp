@@ -4,6 +4,7 @@
 
 #include <shockbench/verification/case_norms.hpp>
 #include <shockbench/verification/contact_width.hpp>
+#include <shockbench/verification/star_state.hpp>
 
 namespace shockbench::verification {
 
@@ -199,6 +200,21 @@ nlohmann::json case_metrics(const std::string& problem, const SampledExact& s,
       m["contact_width"] = c.width;  // x(10%) - x(90%) of the density jump
       m["contact_width_h"] = c.mean_h > 0 ? c.width / c.mean_h : 0.0;  // in smoothing lengths
       m["contact_centre_offset"] = c.centre - c.x_exact;
+      const StarState star =
+          star_state(s.coordinate, s.sph_rho, s.sph_p, s.sph_u, s.h, exact.jumps(t), t);
+      m["star_density"] = star.rho;
+      m["star_density_error"] = (star.rho - star.rho_exact) / star.rho_exact;
+      m["star_pressure"] = star.p;
+      m["star_pressure_error"] = (star.p - star.p_exact) / star.p_exact;
+      m["star_velocity"] = star.u;
+      m["star_velocity_error"] =
+          star.u_exact != 0.0 ? (star.u - star.u_exact) / star.u_exact : star.u - star.u_exact;
+      m["star_window"] = {star.window_lo, star.window_hi};
+      m["star_particles"] = star.particles;
+      m["shock_position"] = star.shock;
+      m["shock_position_exact"] = star.shock_exact;
+      // Relative to the distance the shock has travelled: 0.02 is a shock 2% late or early.
+      m["shock_position_error"] = (star.shock - star.shock_exact) / star.shock_travel;
     }
   }
   return m;

@@ -30,6 +30,22 @@ double per_dim_number(ParameterSet& p, const std::string& section, const std::st
   return p.number(section, key, range);
 }
 
+// The same for a choice (lattice_3d or lattice).
+std::string per_dim_choice(ParameterSet& p, const std::string& section, const std::string& key,
+                           int dim, const std::vector<std::string>& allowed,
+                           const std::string& fallback) {
+  const std::string specific = dim_key(key, dim);
+  const bool general_from_command_line =
+      p.source_of(section, key) == "--set" && p.source_of(section, specific) != "--set";
+  const std::string general = p.choice(section, key, allowed, fallback);
+  if (p.has(section, specific) && !general_from_command_line) {
+    return p.choice(section, specific, allowed, fallback);
+  }
+  return general;
+}
+
+const std::vector<std::string> kLattices = {"cubic", "close_packed", "body_centred"};
+
 std::vector<int> case_dims(ParameterSet& p) {
   std::vector<int> dims;
   for (double d : p.numbers("Case", "dims", Range::closed(1, 3))) dims.push_back(int(d));
@@ -89,7 +105,7 @@ sv::InitialConditions<Dim> sod_initial(ParameterSet& p, const CaseSettings& s) {
     throw ParameterError(p.source_of(kIC, "x_diaphragm")
                          + ": InitialConditions: need x_min < x_diaphragm < x_max");
   }
-  q.lattice = sv::parse_lattice(p.choice(kIC, "lattice", {"cubic", "close_packed"}, "cubic"));
+  q.lattice = sv::parse_lattice(per_dim_choice(p, kIC, "lattice", Dim, kLattices, "cubic"));
   q.transverse_rows = int(p.integer(kIC, "transverse_rows", Range::closed(2, 4096), 6));
   q.x_faces = sv::parse_face_kind(p.choice(kIC, "x_faces", {"wall", "open"}, "wall"));
   q.smoothing_width = p.number(kIC, "smoothing_width", Range::non_negative(), 0.0);
@@ -124,7 +140,7 @@ sv::InitialConditions<Dim> sedov_initial(ParameterSet& p, const CaseSettings& s,
   q.energy = p.number(kIC, "energy", Range::positive());
   q.half_size = p.number(kIC, "half_size", Range::positive(), 0.5);
   q.deposit_h = p.number(kIC, "deposit_h", Range::positive(), 2.0);
-  q.lattice = sv::parse_lattice(p.choice(kIC, "lattice", {"cubic", "close_packed"}, "cubic"));
+  q.lattice = sv::parse_lattice(p.choice(kIC, "lattice", kLattices, "cubic"));
   q.faces = sv::parse_face_kind(p.choice(kIC, "faces", {"periodic", "wall"}, "periodic"));
   q.eta = s.scheme.eta;
   q.alpha = s.scheme.alpha;
@@ -140,7 +156,7 @@ sv::InitialConditions<Dim> noh_initial(ParameterSet& p, const CaseSettings& s) {
   q.speed = p.number(kIC, "speed", Range::positive());
   q.p0 = p.number(kIC, "p0", Range::non_negative());
   q.half_size = p.number(kIC, "half_size", Range::positive(), 1.0);
-  q.lattice = sv::parse_lattice(p.choice(kIC, "lattice", {"cubic", "close_packed"}, "cubic"));
+  q.lattice = sv::parse_lattice(p.choice(kIC, "lattice", kLattices, "cubic"));
   q.eta = s.scheme.eta;
   q.alpha = s.scheme.alpha;
   return sv::noh_implosion<Dim>(q);
@@ -162,10 +178,12 @@ int resolve_dimension(const CaseLibrary& library, const CaseRequest& request) {
   return request.dim;
 }
 
-// end_time_2d, snapshots_3d; ladder_1d, quick_2d: the keys a case may give per dimension.
+// end_time_2d, snapshots_3d; ladder_1d, quick_2d; lattice_3d: the keys a case may give per
+// dimension.
 static bool is_per_dimension_key(const std::string& section, const std::string& key) {
-  const auto bases = section == "Case" ? std::vector<std::string>{"end_time", "snapshots"}
-                                       : std::vector<std::string>{"ladder", "quick"};
+  const auto bases = section == "Case"         ? std::vector<std::string>{"end_time", "snapshots"}
+                     : section == "Resolution" ? std::vector<std::string>{"ladder", "quick"}
+                                               : std::vector<std::string>{"lattice"};
   for (const auto& base : bases) {
     if (key.size() == base.size() + 3 && key.compare(0, base.size(), base) == 0
         && key[base.size()] == '_' && key[base.size() + 1] >= '1' && key[base.size() + 1] <= '3'
@@ -202,7 +220,7 @@ PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& re
   s.snapshots = int(p.integer("Case", "snapshots", Range::closed(1, 10000), 1));
   // The per-dimension forms of a key (end_time_2d, ladder_3d, ...) are allowed whichever
   // dimension runs; any other key still has to be read to be allowed, so a misspelt key fails.
-  for (const char* section : {"Case", "Resolution"}) {
+  for (const char* section : {"Case", "Resolution", "InitialConditions"}) {
     for (const auto& key : p.keys(section)) {
       if (is_per_dimension_key(section, key)) p.allow(section, key);
     }

@@ -17,10 +17,18 @@
 //                 so every row count must be even for the parity pattern to repeat across a
 //                 periodic face. Mirror images across a face do not continue a close-packed
 //                 lattice (its mirror planes pass through rows, not between them).
+//   body_centred  1D: as cubic. 2D: the square lattice turned by 45 degrees; 3D: body-centred
+//                 cubic. Both are the grid points whose indices all have the same parity, on a
+//                 grid with equal spacing d per axis (every row count even, as above). Its
+//                 planes normal to an axis are close together (d apart), so the lattice stays
+//                 resolved by the kernel when a planar wave stretches it along that axis, where
+//                 a cubic lattice's planes part by the full stretch (docs/method.md, "Lattices
+//                 under planar expansion").
 //
 // "spacing" Delta always means the mean spacing, (volume per particle)^(1/d), so a given
 // resolution 1/Delta has the same number density on either lattice type:
-//   2D close-packed a = Delta (2/sqrt 3)^(1/2);  3D close-packed a = Delta 2^(1/6).
+//   2D close-packed a = Delta (2/sqrt 3)^(1/2);  3D close-packed a = Delta 2^(1/6);
+//   body-centred d = Delta 2^(-(d-1)/d).
 // Counts are rounded, so the actual plane spacing per axis is (hi - lo) / rows, reported in
 // LatticeGeometry::row_spacing; the volume per particle is exact: box volume / count.
 //
@@ -35,9 +43,10 @@
 
 namespace shockbench::solver {
 
-enum class LatticeType { cubic, close_packed };
+enum class LatticeType { cubic, close_packed, body_centred };
 
-// Throws std::invalid_argument naming the allowed names ("cubic", "close_packed").
+// Throws std::invalid_argument naming the allowed names ("cubic", "close_packed",
+// "body_centred").
 LatticeType parse_lattice(std::string_view name);
 std::string_view to_string(LatticeType type);
 
@@ -60,9 +69,32 @@ struct Lattice {
   std::vector<Vec<Dim>> positions;
 };
 
-// True if a close-packed lattice of this dimension uses the parity rule (Dim >= 2).
+// True if the lattice keeps only some grid points by a parity rule (close-packed and
+// body-centred, Dim >= 2); such lattices need even row counts.
 constexpr bool uses_parity(LatticeType type, int dim) {
-  return type == LatticeType::close_packed && dim >= 2;
+  return type != LatticeType::cubic && dim >= 2;
+}
+
+// Grid points per particle: 1 (cubic), 2 (close-packed), 2^(dim-1) (body-centred).
+constexpr std::size_t grid_points_per_particle(LatticeType type, int dim) {
+  if (!uses_parity(type, dim)) return 1;
+  return type == LatticeType::close_packed ? 2 : std::size_t{1} << (dim - 1);
+}
+
+// True if the grid point with indices i belongs to the lattice: close-packed keeps an even
+// index sum, body-centred indices that all share the parity of the first.
+template <int Dim>
+constexpr bool keeps_grid_point(LatticeType type, const std::array<std::size_t, Dim>& i) {
+  if (!uses_parity(type, Dim)) return true;
+  if (type == LatticeType::close_packed) {
+    std::size_t sum = 0;
+    for (std::size_t v : i) sum += v;
+    return sum % 2 == 0;
+  }
+  for (std::size_t v : i) {
+    if (v % 2 != i[0] % 2) return false;
+  }
+  return true;
 }
 
 // Grid-plane spacing per axis of the ideal lattice whose volume per particle is spacing^Dim.
