@@ -13,7 +13,7 @@
   norm: L1
   weighting: particle
   min: 0.8
-  reason: "first order for a discontinuous solution; measured 0.827 over 100-1600, margin 0.027"
+  reason: "first order for a discontinuous solution; measured 0.853 over 100-1600, margin 0.053"
 
 - id: sod-1d-density-L1-order-volume
   case: sod
@@ -24,7 +24,7 @@
   norm: L1
   weighting: volume
   min: 0.8
-  reason: "the same with m/rho weighting; measured 0.827, margin 0.027"
+  reason: "the same with m/rho weighting; measured 0.842, margin 0.042"
 
 - id: sod-1d-pressure-L1-order
   case: sod
@@ -34,7 +34,7 @@
   field: p
   norm: L1
   min: 0.8
-  reason: "first order; measured 0.865, margin 0.065"
+  reason: "first order; measured 0.891, margin 0.091"
 
 - id: sod-1d-velocity-L1-order
   case: sod
@@ -54,7 +54,7 @@
   field: rho
   norm: L1
   max: 5.0e-3
-  reason: "measured 4.16e-3 at 800 particles per unit length, margin 20%"
+  reason: "measured 4.01e-3 at 800 particles per unit length, margin 25%"
 
 - id: sod-1d-momentum-balance
   case: sod
@@ -131,7 +131,7 @@
   field: rho
   norm: L1
   max: 6.5e-3
-  reason: "the finest 2D quick rung on the close-packed lattice; measured MEAS"
+  reason: "the finest 2D quick rung on the close-packed lattice; measured 5.26e-3, margin 24%"
 
 - id: sod-2d-density-L1-order
   case: sod
@@ -142,7 +142,7 @@
   norm: L1
   weighting: particle
   min: 0.45
-  reason: "the cubic spline at eta = 1.2 on any 2D lattice keeps a self-similar error in the rarefaction (docs/method.md), so below first order; a lattice the kernel does not resolve under stretching (cubic, 0.38) fails; measured MEAS"
+  reason: "the cubic spline at eta = 1.2 on any 2D lattice keeps a self-similar error in the rarefaction (docs/method.md), so below first order; a lattice the kernel does not resolve under stretching (cubic, 0.38) fails; measured 0.575 over 100-800, margin 0.125"
 
 - id: sod-2d-star-density-400
   case: sod
@@ -192,7 +192,7 @@
   field: rho
   norm: L1
   max: 1.3e-2
-  reason: "the finest 3D quick rung on the body-centred lattice; measured MEAS"
+  reason: "the finest 3D quick rung on the body-centred lattice; measured 1.04e-2, margin 25%"
 
 - id: sod-3d-density-L1-order
   case: sod
@@ -203,7 +203,7 @@
   norm: L1
   weighting: particle
   min: 0.45
-  reason: "the cubic spline at eta = 1.2 on a 3D lattice keeps a self-similar error in the rarefaction (docs/method.md), so below first order; measured MEAS"
+  reason: "the cubic spline at eta = 1.2 on a 3D lattice keeps a self-similar error in the rarefaction (docs/method.md), so below first order; measured 0.516 over 64-256, margin 0.066"
 
 - id: sod-3d-star-density-128
   case: sod
@@ -255,7 +255,7 @@
   norm: L1
   weighting: particle
   min: 0.8
-  reason: "first order for a discontinuous solution: the M6 kernel resolves the stretched lattice; measured MEAS"
+  reason: "first order for a discontinuous solution: the M6 kernel resolves the stretched lattice; measured 0.925 over 64-256, margin 0.125"
 
 - id: sod-3d-quintic-density-L1-128
   case: sod
@@ -266,7 +266,7 @@
   field: rho
   norm: L1
   max: 8.0e-3
-  reason: "Phantom's 3D Sod at the same resolution (quintic, close-packed, hfact 1.0) gives 7.36e-3; measured MEAS"
+  reason: "Phantom's 3D Sod at the same resolution (quintic, close-packed, hfact 1.0) gives 7.36e-3; measured 7.65e-3, margin 4.5%"
 
 - id: sod-3d-binned-density-L1-vs-1d
   case: sod
@@ -280,7 +280,7 @@
   ratio_dim: 1
   ratio_resolution: 64
   max: 2.0
-  reason: "beside sod-3d-density-L1-128: a 3D tube is as good as 1D at the same resolution to within 2x; measured MEAS"
+  reason: "beside sod-3d-density-L1-128: a 3D tube is as good as 1D at the same resolution to within 2x; measured 1.87e-2 / 2.95e-2 = 0.634"
 
 - id: sedov-2d-shock-radius-128
   case: sedov
@@ -401,7 +401,7 @@
   field: rho
   norm: L1
   max: 4.2e-3
-  reason: "measured 3.47e-3 at 800 (standard: 4.16e-3), margin 20%"
+  reason: "measured 3.36e-3 at 800 (standard: 4.01e-3), margin 25%"
 
 - id: sod-1d-rsph-density-L1-order
   case: sod
@@ -412,7 +412,7 @@
   field: rho
   norm: L1
   min: 0.3
-  reason: "NOT first order: measured 0.386 over 100-1600 (pair rates 0.73, 0.46, 0.22, 0.18; a floor near 3e-3 that N_reg 1-20 does not move); a guard against getting worse, margin 0.086"
+  reason: "NOT first order: measured 0.397 over 100-1600 (pair rates 0.73, 0.46, 0.22, 0.18; a floor near 3e-3 that N_reg 1-20 does not move); a guard against getting worse, margin 0.086"
 
 - id: sod-1d-rsph-momentum-balance
   case: sod

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <set>
 #include <limits>
 #include <stdexcept>
 
@@ -110,6 +111,42 @@ TEST(Lattice, FccHasMeanSpacingAndTwelveNeighboursAtA) {
   EXPECT_TRUE(close_rel(s.min_any, a, 1e-12, "fcc min separation"));
   EXPECT_EQ(s.min_coordination, 12u);
   EXPECT_EQ(s.max_coordination, 12u);
+}
+
+TEST(Lattice, BccHasMeanSpacingAndEightNeighboursAtRootThreeD) {
+  const double delta = 0.2;
+  const double d = delta * std::pow(2.0, -2.0 / 3.0);  // 4 d^3 = delta^3
+  const auto lat =
+      make_lattice<3>(LatticeType::body_centred, Vec<3>(0, 0, 0), Vec<3>::Constant(4 * d), delta);
+  EXPECT_EQ(lat.geometry.rows[0], 4u);
+  EXPECT_EQ(lat.positions.size(), 16u);  // 4^3 / 4
+  EXPECT_TRUE(close_rel(lat.geometry.cell_volume, delta * delta * delta, 1e-13, "bcc volume"));
+  const double nn = std::sqrt(3.0) * d;
+  EXPECT_TRUE(close_rel(lat.geometry.nearest_neighbour_distance(), nn, 1e-13, "bcc nn"));
+  const auto s = pair_stats(lat, nn);
+  EXPECT_TRUE(close_rel(s.min_any, nn, 1e-12, "bcc min separation"));
+  EXPECT_TRUE(close_rel(s.min_across_face, nn, 1e-12, "bcc across face"));
+  EXPECT_EQ(s.min_coordination, 8u);
+  EXPECT_EQ(s.max_coordination, 8u);
+  // Its planes normal to x are one grid spacing apart, alternating corners and centres.
+  std::set<long long> planes;
+  for (const auto& x : lat.positions) planes.insert(std::llround(x[0] / d - 0.5));
+  EXPECT_EQ(planes.size(), 4u);
+}
+
+TEST(Lattice, BodyCentredSquareIsTheSquareLatticeTurnedBy45Degrees) {
+  const double delta = 0.1;
+  const double d = delta / std::sqrt(2.0);  // 2 d^2 = delta^2
+  const auto lat =
+      make_lattice<2>(LatticeType::body_centred, Vec<2>(0, 0), Vec<2>(8 * d, 6 * d), delta);
+  EXPECT_EQ(lat.positions.size(), 24u);
+  EXPECT_TRUE(close_rel(lat.geometry.cell_volume, delta * delta, 1e-13, "volume"));
+  const auto s = pair_stats(lat, delta);
+  EXPECT_TRUE(close_rel(s.min_any, delta, 1e-12, "nearest neighbours at delta"));
+  EXPECT_EQ(s.min_coordination, 4u);
+  EXPECT_EQ(s.max_coordination, 4u);
+  EXPECT_EQ(parse_lattice("body_centred"), LatticeType::body_centred);
+  EXPECT_EQ(to_string(LatticeType::body_centred), "body_centred");
 }
 
 TEST(Lattice, PeriodicTilingIsSeamless) {

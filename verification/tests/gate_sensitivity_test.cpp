@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -72,9 +73,15 @@ std::set<std::string> failing_gates(const WrongState& wrong, int dim, int* judge
     }
     if (g.quantity != "norm" && g.quantity != "order" && g.quantity != "metric") continue;
     ++*judged;
-    const GateResult r = evaluate_gate(
-        g, [&](const CaseRequest& q) { return judged_run(wrong, q.dim, q.resolution); });
-    if (!r.pass) failed.insert(g.id);
+    // A gate that cannot be judged (the order of an error that is zero at every rung) does not
+    // pass either.
+    try {
+      const GateResult r = evaluate_gate(
+          g, [&](const CaseRequest& q) { return judged_run(wrong, q.dim, q.resolution); });
+      if (!r.pass) failed.insert(g.id);
+    } catch (const std::exception&) {
+      failed.insert(g.id);
+    }
   }
   return failed;
 }
