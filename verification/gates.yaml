@@ -357,6 +357,97 @@
   max: 0.05
   reason: "mean density between 3h and the shock within 5% of 16 (Noh 1987); measured -3.97%, margin 1.0%"
 
+- id: sedov-2d-binned-density-L1-128
+  case: sedov
+  dim: 2
+  resolution: 128
+  field: rho
+  norm: L1
+  weighting: bin
+  profile: binned-r
+  quantity: norm
+  max: 0.115
+  reason: "the radially binned density against the exact blast at the finest 2D quick rung; measured 9.48e-2, margin 21%"
+
+- id: sedov-2d-binned-density-L1-order-64-128
+  case: sedov
+  dim: 2
+  ladder: [64, 128]
+  field: rho
+  norm: L1
+  weighting: bin
+  profile: binned-r
+  quantity: order
+  min: 0.9
+  reason: "the binned density converges at first order or better over the quick rungs; measured 1.21, margin 0.31"
+
+- id: sedov-3d-binned-density-L1-32
+  case: sedov
+  dim: 3
+  resolution: 32
+  field: rho
+  norm: L1
+  weighting: bin
+  profile: binned-r
+  quantity: norm
+  max: 0.45
+  reason: "the radially binned density against the exact blast at the 3D quick rung; measured 0.374, margin 20%"
+
+- id: sedov-3d-binned-density-L1-order-16-32
+  case: sedov
+  dim: 3
+  ladder: [16, 32]
+  field: rho
+  norm: L1
+  weighting: bin
+  profile: binned-r
+  quantity: order
+  min: 0.35
+  reason: "at 16-32 particles per unit length the shell is a few h wide, so the rate is pre-asymptotic; measured 0.47, margin 0.12"
+
+- id: noh-2d-density-L1-100
+  case: noh
+  dim: 2
+  resolution: 100
+  field: rho
+  norm: L1
+  weighting: particle
+  quantity: norm
+  max: 1.05
+  reason: "density L1 outside the wall-heating core at the finest 2D quick rung; measured 0.889, margin 18%"
+
+- id: noh-2d-density-L1-order-50-100
+  case: noh
+  dim: 2
+  ladder: [50, 100]
+  field: rho
+  norm: L1
+  weighting: particle
+  quantity: order
+  min: 0.8
+  reason: "first order for a discontinuous solution over the quick rungs; measured 1.02, margin 0.22"
+
+- id: noh-3d-density-L1-25
+  case: noh
+  dim: 3
+  resolution: 25
+  field: rho
+  norm: L1
+  weighting: particle
+  quantity: norm
+  max: 25.0
+  reason: "at 25 particles per unit length the shocked sphere holds five particles across, far from the exact 64; a guard against getting worse; measured 22.2, margin 13%"
+
+- id: noh-3d-post-shock-density-25
+  case: noh
+  dim: 3
+  resolution: 25
+  metric: post_shock_density_error
+  absolute: true
+  quantity: metric
+  max: 0.65
+  reason: "the same coarseness: the shocked sphere is unresolved (post-shock density 26.2 of 64); measured -59%, margin 6%"
+
 - id: sedov-2d-shock-radius-256
   case: sedov
   dim: 2

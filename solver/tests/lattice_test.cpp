@@ -1,6 +1,6 @@
 #include <cmath>
-#include <set>
 #include <limits>
+#include <set>
 #include <stdexcept>
 
 #include <gtest/gtest.h>

@@ -111,7 +111,7 @@ int run_record(const RecordOptions& o) {
   json suites_json = json::array();
   std::vector<std::string> failures;
   for (const auto& suite : suites) {
-    ver::SuiteRunOptions so;
+    ver::BenchmarkRunOptions so;
     so.repetitions = o.repetitions;
     so.min_time = o.min_time;
     so.threads = o.threads;

@@ -31,7 +31,8 @@ void add_run_command(CLI::App& app) {
       "solution.\nWrites OUT/<case>-<dim>d-<variant>-n<resolution>/ (snapshots, errors, "
       "conservation, run.json)\nand prints the error norms and conservation errors.");
   cmd->add_option("case", o->case_name, "Case name (see --list)");
-  cmd->add_option("--dim", o->dim, "Dimension, 1-3 (default: the case's first)");
+  cmd->add_option("--dim", o->dim, "Dimension, 1-3 (default: the case's first)")
+      ->check(CLI::Range(1, 3));
   auto* resolution_option =
       cmd->add_option("--resolution", o->resolution,
                       "Particles per unit length on the densest lattice (default: the case's)");

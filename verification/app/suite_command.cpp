@@ -247,8 +247,10 @@ void add_common_options(CLI::App* cmd, SuiteOptions& o) {
   cmd->add_option("--out", o.out, "Suite folder (default: out/<suite>)");
   cmd->add_option("--jobs", o.jobs,
                   "Runs at a time, each in its own process (default: the cores); the threads "
-                  "are shared out among them");
-  cmd->add_option("--threads", o.threads, "Threads in all (default: the cores)");
+                  "are shared out among them")
+      ->check(CLI::Range(1, 4096));
+  cmd->add_option("--threads", o.threads, "Threads in all (default: the cores)")
+      ->check(CLI::Range(1, 4096));
   cmd->add_flag("--resume", o.resume,
                 "Keep runs already in the suite folder whose configuration hash matches: an "
                 "interrupted suite goes on where it stopped");

@@ -61,7 +61,8 @@ std::vector<BenchmarkSuite> select_suites(const std::vector<BenchmarkSuite>& fou
   return out;
 }
 
-std::vector<std::string> suite_arguments(const SuiteRunOptions& options, const fs::path& out_file) {
+std::vector<std::string> suite_arguments(const BenchmarkRunOptions& options,
+                                         const fs::path& out_file) {
   std::vector<std::string> args{"--benchmark_repetitions=" + std::to_string(options.repetitions),
                                 "--benchmark_display_aggregates_only=true",
                                 "--benchmark_out=" + out_file.string(),
@@ -96,7 +97,7 @@ std::vector<std::string> list_suite_benchmarks(const BenchmarkSuite& suite,
   return names;
 }
 
-SuiteRun run_suite(const BenchmarkSuite& suite, const SuiteRunOptions& options) {
+SuiteRun run_suite(const BenchmarkSuite& suite, const BenchmarkRunOptions& options) {
   SuiteRun run;
   const fs::path out_file =
       options.scratch

@@ -4,13 +4,13 @@
 // metrics a run computes, and checks that the Sod gates of every dimension fail, naming the
 // quantity that is wrong. A gate that passes such a run is a defect.
 
-#include <gtest/gtest.h>
-
 #include <functional>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include <shockbench/verification/case_norms.hpp>
 #include <shockbench/verification/gates.hpp>
@@ -133,8 +133,8 @@ class GateSensitivity : public ::testing::TestWithParam<int> {};
 
 TEST_P(GateSensitivity, TheExactSolutionPassesEveryMetricAndNormGate) {
   int judged = 0;
-  const auto failed = failing_gates(
-      [](double x) { return exact_sod().state(x, kTime); }, GetParam(), &judged);
+  const auto failed =
+      failing_gates([](double x) { return exact_sod().state(x, kTime); }, GetParam(), &judged);
   ASSERT_GT(judged, 0);
   // Orders of an error that is zero at every rung are undefined; every other gate passes.
   for (const auto& id : failed) EXPECT_NE(id.find("order"), std::string::npos) << id;

@@ -88,7 +88,7 @@ TEST(PerfSuites, FindsExecutableBenchSuitesControlFirst) {
 }
 
 TEST(PerfSuites, GoogleBenchmarkArgumentsKeepRepetitions) {
-  SuiteRunOptions o;
+  BenchmarkRunOptions o;
   o.repetitions = 7;
   o.filter = "cubic/3D";
   o.min_time = 0.25;

@@ -51,7 +51,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"sod --set Scheme:cfl", "Scheme:cfl"},
         BadInput{"sod --set InitialConditions:gamma=0.5", "gamma"},
         BadInput{"sod --set Case:end_time=-1", "Case:end_time = -1 is out of range"},
-        BadInput{"sod --dim 4", "--dim"},
+        BadInput{"sod --dim 4", "--dim"}, BadInput{"sod --dim 0", "--dim"},
+        BadInput{"sod --dim 3 --set InitialConditions:lattice_3d=hexagonal", "lattice_3d"},
         BadInput{"sedov --dim 1", "case sedov runs in 2, 3 dimensions"},
         BadInput{"sod --threads 0", "--threads: 0 is out of range"}),
     [](const ::testing::TestParamInfo<BadInput>& info) {

@@ -1,7 +1,7 @@
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include <shockbench/reference/riemann.hpp>
 #include <shockbench/testing/close_to.hpp>
@@ -89,8 +89,8 @@ TEST(StarState, TheShockCrossingIsInterpolatedBetweenParticles) {
   while (p.x[first] < xs) ++first;
   p.rho[first] = threshold + 0.25 * (threshold - jumps[3].right.rho);
   const double gap = p.x[first + 1] - p.x[first];
-  const double expected = p.x[first] + (p.rho[first] - threshold)
-                                           / (p.rho[first] - jumps[3].right.rho) * gap;
+  const double expected =
+      p.x[first] + (p.rho[first] - threshold) / (p.rho[first] - jumps[3].right.rho) * gap;
   EXPECT_TRUE(close_rel(measure(p).shock, expected, 1e-12, "interpolated crossing"));
 }
 

@@ -135,7 +135,8 @@ TEST_F(VerifyCli, TheReportOfATinySuiteShowsOnlyImagesThatExist) {
 TEST_F(VerifyCli, BadInputGivesOneLineExitsTwoAndWritesNothing) {
   for (const std::string bad :
        {"verify --suite medium", "verify --variants standard,nope", "verify --cases nosuch",
-        "verify --cases sod:4", "compare --variants standard", "verify --gates missing.yaml"}) {
+        "verify --cases sod:4", "compare --variants standard", "verify --gates missing.yaml",
+        "verify --jobs 0", "verify --threads 0", "compare --variants standard,rsph --jobs -1"}) {
     const auto r = run_shockbench(bad + " --out " + (dir_ / "out").string());
     EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << bad << ": " << r.err;

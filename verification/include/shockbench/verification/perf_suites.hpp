@@ -27,7 +27,7 @@ std::vector<BenchmarkSuite> find_benchmark_suites(const std::filesystem::path& d
 std::vector<BenchmarkSuite> select_suites(const std::vector<BenchmarkSuite>& found,
                                           const std::vector<std::string>& names);
 
-struct SuiteRunOptions {
+struct BenchmarkRunOptions {
   int repetitions = 5;             // --benchmark_repetitions, >= 1
   std::string filter;              // --benchmark_filter; empty: every benchmark
   std::optional<double> min_time;  // --benchmark_min_time [s]
@@ -37,7 +37,7 @@ struct SuiteRunOptions {
 
 // Google Benchmark's command line for one run writing JSON to `out_file`. Repetitions are kept
 // (no --benchmark_report_aggregates_only), the console shows only the aggregates.
-std::vector<std::string> suite_arguments(const SuiteRunOptions& options,
+std::vector<std::string> suite_arguments(const BenchmarkRunOptions& options,
                                          const std::filesystem::path& out_file);
 
 struct SuiteRun {
@@ -54,6 +54,6 @@ std::vector<std::string> list_suite_benchmarks(const BenchmarkSuite& suite,
 
 // Runs the suite, its console output going to our standard error. Never throws for a failing
 // suite: the failure is in the result.
-SuiteRun run_suite(const BenchmarkSuite& suite, const SuiteRunOptions& options);
+SuiteRun run_suite(const BenchmarkSuite& suite, const BenchmarkRunOptions& options);
 
 }  // namespace shockbench::verification
