@@ -1,5 +1,7 @@
 // The `shockbench` program: one executable, one subcommand per job (see README).
+#include <exception>
 #include <iostream>
+#include <new>
 
 #include "commands.hpp"
 #include <CLI/CLI.hpp>
@@ -23,6 +25,14 @@ int main(int argc, char** argv) {
     // One line naming the option and what is allowed; exit status 2 for every bad input.
     std::cerr << "shockbench: " << e.what() << " (see --help)\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    // No exception reaches the runtime: a failure while running is one line and status 1.
+    std::cerr << "shockbench: out of memory (a smaller --resolution, or fewer --jobs, needs "
+                 "less)\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "shockbench: " << e.what() << "\n";
+    return 1;
   }
   return shockbench::app::exit_status();
 }

@@ -72,6 +72,7 @@ void add_run_command(CLI::App& app) {
         throw sv::ParameterError("--threads: " + std::to_string(o->threads)
                                  + " is out of range: must be >= 1");
       }
+      require_writable_folder(o->out, "--out");
       sv::CaseRequest request{o->case_name, o->dim, o->resolution, o->variant, o->set};
       sv::RunOptions options;
       options.out_root = o->out;

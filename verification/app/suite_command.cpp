@@ -176,6 +176,7 @@ int run_suite_command(const SuiteOptions& o, bool compare) {
     // Every run's configuration is resolved before anything runs or is written: a bad key in a
     // case file stops the suite here, with its file and key, not after an hour.
     sv::estimate_costs(library, plan);
+    require_writable_folder(o.out.empty() ? fs::path("out") : fs::path(o.out), "--out");
   } catch (const std::invalid_argument& e) {
     std::cerr << "shockbench " << (compare ? "compare" : "verify") << ": " << e.what() << "\n";
     return 2;

@@ -1,9 +1,11 @@
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <shockbench/solver/lattice_density.hpp>
 #include <shockbench/verification/case_regularization.hpp>
 #include <shockbench/verification/case_setup.hpp>
+#include <shockbench/verification/memory_check.hpp>
 
 namespace shockbench::verification {
 namespace {
@@ -200,6 +202,27 @@ std::vector<double> resolution_ladder(const CaseLibrary& library, const std::str
   return p.numbers("Resolution", dim_key(kind, dim), Range::positive());
 }
 
+// An upper estimate of a case's particle count, from its extent and resolution alone, so a run
+// too large for the machine is refused before anything is allocated.
+double particle_estimate(ParameterSet& p, const CaseSettings& s) {
+  ParameterSet r = p;  // a copy: the set-up reads and checks the keys itself
+  const double n = s.resolution;
+  if (s.problem == "sod") {
+    const double length =
+        r.number(kIC, "x_max", Range{}, 0.5) - r.number(kIC, "x_min", Range{}, -0.5);
+    const double ratio =
+        r.number(kIC, "rho_left", Range{}, 1.0) / r.number(kIC, "rho_right", Range{}, 1.0);
+    const double rows = r.number(kIC, "transverse_rows", Range{}, 6.0);
+    const double across = rows * std::pow(std::abs(ratio), 1.0 / s.dim) + 2.0;
+    return std::abs(length) * n * std::pow(across, s.dim - 1);
+  }
+  if (s.problem == "sedov" || s.problem == "noh") {
+    const double half = r.number(kIC, "half_size", Range{}, s.problem == "noh" ? 1.0 : 0.5);
+    return std::pow(2.0 * std::abs(half) * n + 2.0, s.dim);
+  }
+  return n * n * 16.0;  // the flow cases: at most a few units of length on a side
+}
+
 template <int Dim>
 PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& request) {
   PreparedCase<Dim> out;
@@ -255,6 +278,13 @@ PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& re
   // any run do so.
   s.options.defer_removals =
       p.flag("Run", "defer_removals", true) && !out.regularization.has_value();
+  // The machine's available memory is not recorded as a key: it would enter the configuration
+  // hash, and a suite could not be resumed.
+  constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
+  const double memory_limit = p.has("Run", "memory_limit")
+                                  ? p.number("Run", "memory_limit", Range::positive()) * kGiB
+                                  : available_memory_bytes();
+  check_memory(particle_estimate(p, s), Dim, memory_limit);
   if (s.problem == "sod") out.initial = sod_initial<Dim>(p, s);
   if (s.problem == "sedov") out.initial = sedov_initial<Dim>(p, s, out.regularization.has_value());
   if (s.problem == "noh") out.initial = noh_initial<Dim>(p, s);

@@ -60,6 +60,20 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 // A case file with a misspelt key or a value out of range is named with the file and the key.
+TEST(RunBadInput, AnOutputFolderBelowAFileIsRefusedBeforeTheRun) {
+  const fs::path file =
+      fs::temp_directory_path() / ("shockbench_run_file_" + std::to_string(::getpid()));
+  std::ofstream(file) << "not a folder\n";
+  for (const std::string command : {"run sod --resolution 50 --quiet", "verify --cases sod:1"}) {
+    const auto r = run_shockbench(command + " --out " + (file / "sub").string());
+    EXPECT_EQ(r.status, 2) << command << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("which is not a folder"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+  fs::remove(file);
+}
+
 TEST(RunBadInput, ACaseFileErrorNamesTheFileAndTheKey) {
   const fs::path dir =
       fs::temp_directory_path() / ("shockbench_cases_" + std::to_string(::getpid()));
