@@ -448,6 +448,29 @@
   max: 0.65
   reason: "the same coarseness: the shocked sphere is unresolved (post-shock density 26.2 of 64); measured -59%, margin 6%"
 
+- id: noh-2d-density-L1-order-50-200
+  case: noh
+  dim: 2
+  ladder: [50, 100, 200]
+  quantity: order
+  field: rho
+  norm: L1
+  weighting: particle
+  min: 0.8
+  label: slow
+  reason: "first order over the whole 2D ladder; measured 1.00 (L1 1.81, 0.889, 0.451), margin 0.2"
+
+- id: noh-3d-post-shock-density-50
+  case: noh
+  dim: 3
+  resolution: 50
+  quantity: metric
+  metric: post_shock_density_error
+  absolute: true
+  max: 0.35
+  label: slow
+  reason: "the finest 3D rung (1,000,000 particles, 849 s on two threads): the shocked sphere is ten particles across and still far below 64; measured -26.8% (-59% at 25), margin 8%"
+
 - id: sedov-2d-shock-radius-256
   case: sedov
   dim: 2

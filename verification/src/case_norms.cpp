@@ -155,8 +155,10 @@ nlohmann::json case_metrics(const std::string& problem, const SampledExact& s,
   const std::size_t n = s.coordinate.size();
   if (problem == "sedov") {
     const double r_exact = exact.jump_positions(t).back();
-    const double r_max =
-        std::min(metrics.window_hi, *std::max_element(s.coordinate.begin(), s.coordinate.end()));
+    // The peak is sought out to 1.2 times the exact radius even past the norms' window, so a
+    // blast that has outrun the window is still found (the window bounds the norms only).
+    const double r_max = std::min(std::max(metrics.window_hi, 1.2 * r_exact),
+                                  *std::max_element(s.coordinate.begin(), s.coordinate.end()));
     const BinnedProfile b = bin_profile(s.coordinate, s.sph_rho, 0.0, r_max, metrics.bins);
     std::size_t peak = 0;
     for (std::size_t k = 1; k < b.mean.size(); ++k) {

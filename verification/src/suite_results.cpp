@@ -246,9 +246,13 @@ std::string gate_table(const std::vector<SuiteGate>& gates, const SuitePlan& pla
   });
   std::string out;
   char line[512];
-  std::snprintf(line, sizeof line, "%-6s %-15s %-3s %-15s %-10s %-26s %-9s %-9s %11s %12s\n",
-                "result", "case", "dim", "variant", "resolution", "field", "norm", "weighting",
-                "value", "bound");
+  // The gate's id first: rows that differ only in an override (the wedge sweep) stay apart.
+  std::size_t id_width = 2;
+  for (const SuiteGate* sg : rows) id_width = std::max(id_width, sg->gate.id.size());
+  const int w = static_cast<int>(id_width);
+  std::snprintf(line, sizeof line, "%-6s %-*s %-15s %-3s %-15s %-10s %-26s %-9s %-9s %11s %12s\n",
+                "result", w, "id", "case", "dim", "variant", "resolution", "field", "norm",
+                "weighting", "value", "bound");
   out += line;
   std::size_t passed = 0;
   for (const SuiteGate* sg : rows) {
@@ -259,11 +263,11 @@ std::string gate_table(const std::vector<SuiteGate>& gates, const SuitePlan& pla
         std::string(g.bound == "max" ? "<= " : ">= ") + fmt("%.4g", g.threshold);
     const bool uses_norm =
         g.quantity == "norm" || g.quantity == "order" || g.quantity == "norm_ratio";
-    std::snprintf(line, sizeof line, "%-6s %-15s %-3d %-15s %-10s %-26s %-9s %-9s %11s %12s\n",
-                  sg->result.pass ? "PASS" : "FAIL", g.case_name.c_str(), g.dim, g.variant.c_str(),
-                  resolutions_text(g.resolutions).c_str(), quantity_field(g).c_str(),
-                  quantity_norm(g).c_str(), uses_norm ? g.weighting.c_str() : "-", value.c_str(),
-                  bound.c_str());
+    std::snprintf(line, sizeof line, "%-6s %-*s %-15s %-3d %-15s %-10s %-26s %-9s %-9s %11s %12s\n",
+                  sg->result.pass ? "PASS" : "FAIL", w, g.id.c_str(), g.case_name.c_str(), g.dim,
+                  g.variant.c_str(), resolutions_text(g.resolutions).c_str(),
+                  quantity_field(g).c_str(), quantity_norm(g).c_str(),
+                  uses_norm ? g.weighting.c_str() : "-", value.c_str(), bound.c_str());
     out += line;
     if (!sg->result.pass) {
       out += "        " + (sg->error.empty() ? sg->result.message : sg->error) + "\n";

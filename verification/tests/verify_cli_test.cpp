@@ -52,6 +52,9 @@ TEST_F(VerifyCli, AFailingGateExitsOneAndIsListedFirstWithItsValue) {
   const auto r = run_shockbench("verify " + args(""));
   EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_LT(r.out.find("FAIL"), r.out.find("PASS")) << r.out;
+  // Each row names its gate, so rows that differ only in an override can be told apart.
+  EXPECT_NE(r.out.find("FAIL   tiny-l1 "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("PASS   tiny-momentum "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("1 of 2 gates passed; 2 of 2 runs finished"), std::string::npos) << r.out;
   const auto results = nlohmann::json::parse(read_whole(dir_ / "out" / "results.json"));
   EXPECT_EQ(results["suite"], "quick");
