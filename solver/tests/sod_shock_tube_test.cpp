@@ -89,7 +89,7 @@ void expect_sod_properties(const SodParams& q) {
   EXPECT_TRUE(close_abs(min_right_x, q.x_diaphragm + dx_right / 2, 1e-14, "first right row"));
   // Extent: exact on the left, the right end within half a step of right rows of x_max.
   EXPECT_EQ(box.lo[0], q.x_min);
-  const double rows_per_step = q.lattice == LatticeType::close_packed && Dim > 1 ? 2.0 : 1.0;
+  const double rows_per_step = uses_parity(q.lattice, Dim) ? 2.0 : 1.0;
   EXPECT_LE(std::abs(box.hi[0] - q.x_max), 0.5 * rows_per_step * dx_right + 1e-14);
   EXPECT_FALSE(box.periodic[0]);
   EXPECT_EQ(ic.boundary.faces[0][0], q.x_faces);
@@ -121,6 +121,12 @@ TEST(SodShockTube, DefiningPropertiesClosePacked2DAnd3D) {
       SodParams{.resolution = 40, .transverse_rows = 6, .lattice = LatticeType::close_packed});
   expect_sod_properties<3>(
       SodParams{.resolution = 20, .transverse_rows = 4, .lattice = LatticeType::close_packed});
+}
+TEST(SodShockTube, DefiningPropertiesBodyCentred2DAnd3D) {
+  expect_sod_properties<2>(
+      SodParams{.resolution = 40, .transverse_rows = 6, .lattice = LatticeType::body_centred});
+  expect_sod_properties<3>(
+      SodParams{.resolution = 20, .transverse_rows = 4, .lattice = LatticeType::body_centred});
 }
 TEST(SodShockTube, DefiningPropertiesOtherStatesAndOpenEnds) {
   // Monaghan-Gingold style 4:1 density ratio, moving gas, open ends (METHOD.md sec. 4.4).
