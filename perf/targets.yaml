@@ -1,4 +1,4 @@
-# Throughput targets of ShockBench (issue 5), at one thread (perf record's default). The dashboard
+# Throughput targets of ShockBench, at one thread (perf record's default). The dashboard
 # (`shockbench perf dashboard`) draws each "max" target as a line on its benchmark's plot and lists
 # every target with met / missed for the newest record that has the benchmark.
 #

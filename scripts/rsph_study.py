@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Regularized SPH against standard SPH: the figures of issue 7.
+"""Regularized SPH against standard SPH: the figures of the regularization study.
 
 Runs `shockbench run` one at a time, single-threaded (measurements), reads each run folder
 (errors.csv, run.json, the last snapshot) and writes plots and a JSON summary.
@@ -56,7 +56,7 @@ def run(binary, case, dim, variant, resolution, out, sets=(), tag=None):
         if row["field"] == "rho" and row["weighting"] == "particle" and l1 is None:
             l1 = float(row["L1"])
     return {"status": "ok", "L1_rho": l1, "wall_s": info["wall_s"],
-            "particles": info.get("particles_final", info["particles"]),
+            "particles": info.get("final_particles", info["particles"]),
             "particles_initial": info["particles"], "steps": info["steps"],
             "regularization": info.get("regularization"), "folder": str(folder)}
 

@@ -2,7 +2,7 @@
 # accuracy). Each gives the value measured when it was set and the margin. Bounds follow the
 # physics where it speaks: discontinuous solutions converge at first order, so an order gate on
 # the L1 norm of Sod's density is >= 0.8.
-# Measured 2026-12-14, commit of issue 3, on the 2-core CI machine kind.
+# Measured on the 2-core CI machine kind; each reason gives the value measured when it was set.
 
 - id: sod-1d-density-L1-order
   case: sod
@@ -548,7 +548,7 @@
   max: 1.0e-14
   reason: "the integrator never changes masses and the scatter's own drift (2e-16) is booked apart; measured 0"
 
-# The oblique wedge (issue 6): M = 3, theta = 20 deg, beta_exact = 37.764 deg (NACA 1135 weak
+# The oblique wedge: M = 3, theta = 20 deg, beta_exact = 37.764 deg (NACA 1135 weak
 # branch, reference::ObliqueShock), p2/p1 = 3.771, rho2/rho1 = 2.418. Measured 2026-12-21, with
 # departures at the exits (outflow.hpp) and removals at once (the case file says why). Resolution
 # 50 runs in ~10 s of one core (accuracy); the middle of the ladder, 100, in ~65 s (slow); 200 in
@@ -658,7 +658,7 @@
   label: slow
   reason: "|error| at 200 / at 100; measured 0.0764 / 0.0857 = 0.89 (1.08 with copies at the exits, whose seam piled the flow up at 200; 1.07 with removals waiting for a rebuild)"
 
-# Regularized SPH on the wedge (issue 7): rsph at 50, its lattice reaching 3 coarse spacings past
+# Regularized SPH on the wedge: rsph at 50, its lattice reaching 3 coarse spacings past
 # the right exit (case_run.cpp). Measured 2026-12-20 with departures at the exits: beta -0.217 deg,
 # p2/p1 -0.29%, rho2/rho1 -0.17% (standard: +0.105 deg, -0.27%, -0.16%; with copies rsph gave
 # -0.129 deg, +0.30%).
@@ -694,7 +694,7 @@
   max: 1.0e-12
   reason: "inflow - outflow, the remaps' own drift booked apart; measured 3.9e-15"
 
-# The wedge sweep (issue 6): M = 3 at theta = 10, 15, 25, 30 deg and M = 2 at 10, 15, 20 deg, each at
+# The wedge sweep: M = 3 at theta = 10, 15, 25, 30 deg and M = 2 at 10, 15, 20 deg, each at
 # resolution 50 (~15-40 s of one core). Exact beta from reference::ObliqueShock, weak branch:
 # M3: 27.383, 32.240, 44.136, 52.014; M2: 39.314, 45.344, 53.423 deg. Measured 2026-12-21. M = 2,
 # theta = 25 deg is past theta_max (22.97 deg): the harness reports the stand-off instead.
@@ -786,7 +786,7 @@
   max: 0.5
   reason: "beta_exact 52.014 deg through the subsonic top exit (normal Mach 0.70); measured +0.047 deg at 50, margin 0.45 deg (+4.68 deg with copies at the exits: their seam blocked it)"
 
-# The Mach 3 wind tunnel with a step (issue 6): the pressure in the step's lower corner at t = 4
+# The Mach 3 wind tunnel with a step: the pressure in the step's lower corner at t = 4
 # against the Rayleigh pitot ratio p02/p1 = 12.061 (NACA 1135 eq. 100, M = 3, gamma = 1.4).
 # Measured 2026-12-20 with departures at the exits and removals waiting for a rebuild: 11.75
 # (-2.58%) at 40, 11.88 (-1.48%) at 80, the middle of the ladder, 11.98 (-0.68%) at 160 (with
@@ -812,7 +812,7 @@
   label: slow
   reason: "M - M0 = inflow - outflow to round-off; measured 1.8e-14"
 
-# Regularization interval N_reg (issue 7): rsph on Sod at 400 with N_reg = 1, 2, 5, 10, 20 (the
+# Regularization interval N_reg: rsph on Sod at 400 with N_reg = 1, 2, 5, 10, 20 (the
 # report plots L1 and the contact width against N_reg). Contact width x(10%) - x(90%) of the
 # density jump (contact_width.hpp); the standard variant's at 400 is 0.0451. Measured 2026-12-20.
 

@@ -214,7 +214,7 @@ def comparison(suite, colours, images):
                 if row and _wall(r):
                     pts.append((_wall(r), row.get("L1"), r.n_label))
                     note = note or norm_text(dict(row, mask="each run's own (see its errors table)"))
-                n = r.info.get("particles_final", r.info.get("particles"))
+                n = r.info.get("final_particles", r.info.get("particles"))
                 if row and isinstance(n, (int, float)) and n > 0:
                     by_count.append((float(n), row.get("L1"), r.n_label))
             if pts:
@@ -356,7 +356,7 @@ def metrics_comparison(suite, colours):
                 f'<span style="color:{colours[v][0]}">■</span> {esc(v)}',
                 esc(fin.n_label),
                 esc(style.fmt(fin.info.get("particles"))),
-                esc(style.fmt(fin.info.get("particles_final", fin.info.get("final_particles")))),
+                esc(style.fmt(fin.info.get("final_particles"))),
                 esc(style.fmt_seconds(_wall(fin)) if _wall(fin) else "–"),
             ]
             + [esc(style.fmt(m.get(k), 4)) for k in keys]

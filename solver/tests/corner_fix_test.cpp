@@ -15,7 +15,7 @@ using shockbench::testing::close_rel;
 constexpr double kGamma = 1.4;
 
 // Particles on a ring of radii around the step's top corner (0.6, 0.2), with post-shock-like
-// states that differ from the upstream one (rho 1.4, p 1: METHOD.md sec. 4.1).
+// states that differ from the upstream one (rho 1.4, p 1: docs/method.md sec. 4.1).
 ParticleSet<2> near_corner() {
   ParticleSet<2> p;
   const int n = 40;

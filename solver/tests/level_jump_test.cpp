@@ -1,5 +1,6 @@
 // "A uniform state at rest with a level jump through it stays at rest: the spurious acceleration
-// and density error at the jump, measured as functions of eta" (METHOD.md sec. 2, harness test).
+// and density error at the jump, measured as functions of eta" (docs/method.md sec. 2, harness
+// test).
 //
 // 2D, periodic box 2 x 0.75 in units where Delta_0 = 1/16: level 0 for x < 1, level 1 for x >= 1
 // (jumps at x = 1 and x = 0 = 2), nodes from the level lattices, m = rho0 V, P = 1 everywhere.

@@ -1,5 +1,5 @@
 // Every boundary block together, in the order of inflow.hpp, on the Mach 3 wind tunnel
-// (METHOD.md sec. 4.1): inflow buffer on the left, outflow layer on the right, the floor with
+// (docs/method.md sec. 4.1): inflow buffer on the left, outflow layer on the right, the floor with
 // the step as one polygon wall, the top as a box-face wall. On a cubic lattice with every wall
 // halfway between rows, each block continues the lattice, and where two meet (inflow and floor,
 // inflow and top, outflow and top, outflow and step top, the step's corners) the images of

@@ -1,6 +1,6 @@
-// "The scatter transfer conserves mass, momentum and total energy to 1e-12 relative" (METHOD.md
-// sec. 3.3): random perturbed particle sets with random masses, velocities and energies, in 1D,
-// 2D and 3D, periodic, walled and mixed, onto one level and onto two.
+// "The scatter transfer conserves mass, momentum and total energy to 1e-12 relative"
+// (docs/method.md sec. 3.3): random perturbed particle sets with random masses, velocities and
+// energies, in 1D, 2D and 3D, periodic, walled and mixed, onto one level and onto two.
 
 #include <cmath>
 #include <cstdio>

@@ -129,7 +129,7 @@ TEST(SodShockTube, DefiningPropertiesBodyCentred2DAnd3D) {
       SodParams{.resolution = 20, .transverse_rows = 4, .lattice = LatticeType::body_centred});
 }
 TEST(SodShockTube, DefiningPropertiesOtherStatesAndOpenEnds) {
-  // Monaghan-Gingold style 4:1 density ratio, moving gas, open ends (METHOD.md sec. 4.4).
+  // Monaghan-Gingold style 4:1 density ratio, moving gas, open ends (docs/method.md sec. 4.4).
   expect_sod_properties<2>(SodParams{.resolution = 30,
                                      .rho_right = 0.25,
                                      .p_right = 0.1795,

@@ -28,7 +28,7 @@ std::vector<double> summation_density(const ParticleSet<Dim>& p, const Box<Dim>&
 }
 
 // a_i = -sum_j m_j (P/rho^2 + P/rho^2) grad_i W(|x_ij|, h_i) for a uniform state (P, rho): the
-// SPH momentum equation's pressure term (METHOD.md sec. 1.3) with every particle at the same
+// SPH momentum equation's pressure term (docs/method.md sec. 1.3) with every particle at the same
 // pressure and density, so any nonzero result is the boundary's (or the lattice's) error.
 template <int Dim>
 std::vector<Vec<Dim>> uniform_pressure_acceleration(const ParticleSet<Dim>& p, const Box<Dim>& box,

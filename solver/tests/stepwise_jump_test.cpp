@@ -1,6 +1,6 @@
 // SmoothingMode::stepwise with the symmetric pair kernels (Scheme::pair_kernel) in the real
-// density and force passes, on a uniform state at rest with a level jump through it (METHOD.md
-// sec. 2, harness test):
+// density and force passes, on a uniform state at rest with a level jump through it (docs/method.md
+// sec. 2, its closing test):
 //  - the Simulation's density and acceleration equal a brute-force evaluation of
 //      rho_i = sum_j m_j W_ij (self included),
 //      a_i = -sum_j m_j (P/rho_i^2 + P/rho_j^2) grad_i W_ij,

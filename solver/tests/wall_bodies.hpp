@@ -1,5 +1,5 @@
 #pragma once
-// Bodies of the supersonic benchmarks (METHOD.md sec. 4.1, 4.2) for the wall tests.
+// Bodies of the supersonic benchmarks (docs/method.md sec. 4.1, 4.2) for the wall tests.
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-# Steady supersonic flow over a ramp (METHOD.md sec. 4.2): an attached oblique shock from the
+# Steady supersonic flow over a ramp (docs/method.md sec. 4.2): an attached oblique shock from the
 # ramp's foot whose angle beta follows the theta-beta-M relation (weak branch,
 # reference::ObliqueShock; NACA Report 1135). Inflow at the left (rho = 1.4, p = 1, speed M with
 # gamma = 1.4 so that c = 1), outflow at the right and at the top, slip walls on the floor and

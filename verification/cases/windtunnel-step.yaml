@@ -1,5 +1,5 @@
 # The Mach 3 wind tunnel with a forward-facing step (Woodward & Colella 1984, JCP 54:115;
-# METHOD.md sec. 4.1): [0, 3] x [0, 1], step 0.2 high from x = 0.6 to the right end, gamma = 1.4,
+# docs/method.md sec. 4.1): [0, 3] x [0, 1], step 0.2 high from x = 0.6 to the right end, gamma = 1.4,
 # initial and inflow state rho = 1.4, p = 1, u = 3 (c = 1); inflow left, outflow right, slip
 # walls elsewhere; t = 4. One exact number: the flow stagnates in the step's lower corner behind
 # the normal part of the bow shock, at the Rayleigh pitot pressure (12.06 p1 for M = 3).

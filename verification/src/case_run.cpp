@@ -330,7 +330,6 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
           {"levels", regularizer->plan().levels.max_level},
           {"finest_level_present", regularizer->grid().max_level()}};
     }
-    run["particles_final"] = sim.n_real();
     run["steps"] = sim.state().step;
     run["particle_steps"] = particle_steps;
     run["final_particles"] = sim.n_real();

@@ -7,7 +7,7 @@
 //   open     the body is the region to the left of the polyline; the polyline must reach beyond
 //            every particle and ghost near it (e.g. past the inflow buffer and the outflow
 //            layer), since beyond its ends the side is taken from the end segments' lines.
-// Examples (METHOD.md sec. 4.1, 4.2), walking right to left with the ground below on the left:
+// Examples (docs/method.md sec. 4.1, 4.2), walking right to left with the ground below on the left:
 //   Mach 3 step, floor and step as one wall: {(3.5, 0.2), (0.6, 0.2), (0.6, 0), (-0.5, 0)}
 //   20 deg wedge from x = 0.2:               {(2.5, 0.2 + 2.3 tan 20deg), (0.2, 0), (-0.5, 0)}
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Reflecting (slip) walls on box faces by mirror ghost particles (METHOD.md sec. 5).
+// Reflecting (slip) walls on box faces by mirror ghost particles (docs/method.md sec. 5).
 //
 // For each real particle closer than `reach` to a wall face (distance d < reach, with
 // reach >= support * h_max so every kernel sum that could see across the wall is complete), one

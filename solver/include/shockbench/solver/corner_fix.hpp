@@ -1,12 +1,12 @@
 #pragma once
-// The Woodward & Colella (1984) corner treatment for the Mach 3 step (METHOD.md sec. 4.1), as a
-// switch that is off by default: for the particles within `radius` smoothing lengths of a
-// convex corner (the step's top corner, the centre of a rarefaction fan), reset the entropy
-// function A = p / rho^gamma to that of a reference (upstream) state and rescale the speed so
-// that the total enthalpy per unit mass
+// The Woodward & Colella (1984) corner treatment for the Mach 3 step (docs/method.md sec. 4.1), as
+// a switch that is off by default: for the particles within `radius` smoothing lengths of a convex
+// corner (the step's top corner, the centre of a rarefaction fan), reset the entropy function A = p
+// / rho^gamma to that of a reference (upstream) state and rescale the speed so that the total
+// enthalpy per unit mass
 //   H = |v|^2 / 2 + gamma / (gamma - 1) p / rho
 // is unchanged (the direction of v is kept). W&C apply it in the few zones next to the corner to
-// stop the spurious entropy layer along the step top; [U] in METHOD.md: the rule as usually
+// stop the spurious entropy layer along the step top; docs/method.md sec. 4.1: the rule as usually
 // reported, and whether Omang et al. used it is unknown, hence the switch.
 //
 // Two ways to reach the reference entropy (mode):

@@ -1,7 +1,7 @@
 #pragma once
-// The density pass: summation density with the self-contribution (METHOD.md 1.2), the smoothing
-// length (fixed, or grad-h adaptive, see smoothing_length.hpp), Omega, div v, |curl v| and a
-// backward-difference d(div v)/dt, for active particles i < n_active. Particles at or beyond
+// The density pass: summation density with the self-contribution (docs/method.md sec. 1.2), the
+// smoothing length (fixed, or grad-h adaptive, see smoothing_length.hpp), Omega, div v, |curl v|
+// and a backward-difference d(div v)/dt, for active particles i < n_active. Particles at or beyond
 // n_active are ghosts: they take part as neighbours j (x, v, m are read) but are not updated; the
 // caller copies their fields from their parents afterwards.
 //

@@ -1,6 +1,6 @@
 #pragma once
-// Supersonic inflow through one face of the box (METHOD.md sec. 5): a buffer of lattice particles
-// at the inflow state upstream of the face, advected rigidly at the inflow speed. Buffer
+// Supersonic inflow through one face of the box (docs/method.md sec. 5): a buffer of lattice
+// particles at the inflow state upstream of the face, advected rigidly at the inflow speed. Buffer
 // particles are neighbours only (the density and force loops read them as they read ghosts; their
 // fields stay at the inflow state and are never integrated). A buffer row whose position reaches
 // the face (x >= x_in for a lower-face inflow) becomes fluid at the next refill: it is appended to
@@ -80,7 +80,7 @@ namespace shockbench::solver {
 
 // The gas fed in; all in code units.
 struct InflowState {
-  // Defaults: the Mach 3 wind tunnel (METHOD.md sec. 4.1), gamma = 1.4.
+  // Defaults: the Mach 3 wind tunnel (docs/method.md sec. 4.1), gamma = 1.4.
   double rho = 1.4;               // density, > 0
   double u = 1.7857142857142858;  // specific internal energy, >= 0: p / ((gamma - 1) rho)
   double p = 1.0;                 // pressure, >= 0, consistent with rho and u (equation of state)

@@ -1,5 +1,5 @@
 #pragma once
-// Initial conditions of the shock benchmarks (METHOD.md sec. 4.3, 4.4): Sod, Sedov, Noh in
+// Initial conditions of the shock benchmarks (docs/method.md sec. 4.3, 4.4): Sod, Sedov, Noh in
 // 1D, 2D and 3D Cartesian geometry, with equal-mass particles on lattices (lattice.hpp).
 //
 // Common to all: ideal gas p = (gamma - 1) rho u, cs = sqrt(gamma p / rho); each particle's rho
@@ -40,7 +40,7 @@ template <int Dim>
 Lattice<Dim> make_centred_lattice(LatticeType type, double half_size, double spacing,
                                   LatticeCentre centre);
 
-// Sod shock tube along x (METHOD.md sec. 4.4). Left of the diaphragm: cubic or close-packed
+// Sod shock tube along x (docs/method.md sec. 4.4). Left of the diaphragm: cubic or close-packed
 // lattice at mean spacing 1 / resolution; right: the same lattice type with the spacing set by
 // equal particle masses, Delta_R = Delta_L (rho_left / rho_right)^(1/d) on average.
 //
@@ -81,8 +81,8 @@ struct SodParams {
 template <int Dim>
 InitialConditions<Dim> sod_shock_tube(const SodParams& params);
 
-// Sedov-Taylor blast (METHOD.md sec. 4.3): uniform cold gas in [-half_size, half_size]^d, energy
-// E deposited as thermal energy in the particles near the origin with cubic-spline weights
+// Sedov-Taylor blast (docs/method.md sec. 4.3): uniform cold gas in [-half_size, half_size]^d,
+// energy E deposited as thermal energy in the particles near the origin with cubic-spline weights
 //   w_i = W(|x_i|, h_dep),  h_dep = deposit_h * mean spacing,
 //   u_i = u_0 + E w_i / (m sum_j w_j),
 // so the deposit sums to E (to round-off) and the total energy is E + sum_i m u_0. The particle
@@ -106,7 +106,7 @@ struct SedovParams {
 template <int Dim>
 InitialConditions<Dim> sedov_blast(const SedovParams& params);
 
-// Noh implosion (METHOD.md sec. 4.4): uniform cold gas in [-half_size, half_size]^d with
+// Noh implosion (docs/method.md sec. 4.4): uniform cold gas in [-half_size, half_size]^d with
 // v = -speed r_hat (a particle exactly at the origin stays at rest).
 //
 // The outer boundary is not treated: faces are open, and the gas there is a free surface (no

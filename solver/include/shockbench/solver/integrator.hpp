@@ -1,6 +1,6 @@
 #pragma once
-// Time integrators of the particle equations (METHOD.md 1.6). Both take one force evaluation per
-// step and are second order for smooth flow.
+// Time integrators of the particle equations (docs/method.md sec. 1.6). Both take one force
+// evaluation per step and are second order for smooth flow.
 //   leapfrog_kdk         kick-drift-kick leapfrog (Springel 2005; Price 2012 sec. 5.5): rates at
 //                        the end of a step are evaluated with velocities and energies predicted
 //                        from the previous rates, then used for the closing half-kick.

@@ -5,7 +5,8 @@
 // d_k = (hi_k - lo_k) / rows[k] and the first plane d_k / 2 from the lower face. A particle sits
 // at each grid point lo + (i + 1/2) d (the cell centres), so
 //   - a face of the region lies halfway between two planes: a mirror wall there puts the mirror
-//     images of a cubic lattice exactly on the lattice's continuation (METHOD.md sec. 3.2), and
+//     images of a cubic lattice exactly on the lattice's continuation (docs/method.md sec. 3.2),
+//     and
 //   - copies of the region tile space seamlessly (periodic wrap), given the parity rule below.
 //
 // Types:

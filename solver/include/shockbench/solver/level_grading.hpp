@@ -1,5 +1,5 @@
 #pragma once
-// Operations on a level field that keep the stepwise structure sound (METHOD.md sec. 2):
+// Operations on a level field that keep the stepwise structure sound (docs/method.md sec. 2):
 // dilation (the buffer around flagged cells) and grading (no particle ever interacts with one
 // more than one level away, so every jump in h is a factor 2).
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The new particle positions of a regularization (METHOD.md sec. 3.2): the nodes of the level
+// The new particle positions of a regularization (docs/method.md sec. 3.2): the nodes of the level
 // lattices covering the fluid region, one per sub-cell of the block structure (levels.hpp).
 //
 // A coarse cell of level k is cut into 2^k sub-cells per axis; a node sits at each sub-cell

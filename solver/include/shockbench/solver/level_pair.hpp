@@ -1,5 +1,5 @@
 #pragma once
-// Symmetric pair kernels for particles of different smoothing-length levels (METHOD.md sec. 2
+// Symmetric pair kernels for particles of different smoothing-length levels (docs/method.md sec. 2
 // item 3): a pair (i, j) with h_i != h_j must see one kernel value and one gradient, the same from
 // both sides, so that the pair forces are equal and opposite and momentum is conserved exactly
 // across a level jump. Two standard choices, both options of the method:

@@ -1,5 +1,5 @@
 #pragma once
-// Static, user-prescribed refinement regions (METHOD.md sec. 2 item 2: "allow static,
+// Static, user-prescribed refinement regions (docs/method.md sec. 2 item 2: "allow static,
 // user-prescribed regions"), given as data from a case file.
 //
 // The level of a point is the highest level of the regions that contain it, 0 where none does.

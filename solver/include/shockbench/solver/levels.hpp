@@ -1,6 +1,6 @@
 #pragma once
-// Stepwise smoothing-length levels of Regularized SPH (METHOD.md sec. 2) and the block structure
-// that says which level fills which part of the box.
+// Stepwise smoothing-length levels of Regularized SPH (docs/method.md sec. 2) and the block
+// structure that says which level fills which part of the box.
 //
 // Levels: h_k = h_0 2^-k for k = 0 ... K, regularization lattice spacing Delta_k = h_k / eta.
 //
@@ -13,12 +13,12 @@
 //     lattices of all levels are aligned (each level-k node is the centroid of the 2^d level-(k+1)
 //     nodes that would fill its cell);
 //   - no point of the box is filled twice: a cell holds the lattice of one level only.
-// Note on METHOD.md sec. 2 item 4 ("every coarse node coincides with a fine node"): with a factor
-// 2 between levels this cannot hold together with "first row Delta/2 from a wall" (sec. 3.2) at
-// every level: coarse nodes sit at lo + (i + 1/2) Delta_0, fine ones at lo + (j + 1/2) Delta_0 / 2,
-// never equal. The nested, cell-centred structure keeps the property that matters at a level jump
-// (the interface is a cell face, each lattice stops Delta_k / 2 short of it, as at a wall) and the
-// wall property on every level.
+// Note on a recipe of the literature ("every coarse node coincides with a fine node"): with a
+// factor 2 between levels this cannot hold together with "first row Delta/2 from a wall" (sec. 3.2)
+// at every level: coarse nodes sit at lo + (i + 1/2) Delta_0, fine ones at lo + (j + 1/2) Delta_0 /
+// 2, never equal. The nested, cell-centred structure keeps the property that matters at a level
+// jump (the interface is a cell face, each lattice stops Delta_k / 2 short of it, as at a wall) and
+// the wall property on every level.
 //
 // Because the cell count is rounded, the actual coarse cell size per axis is (hi - lo) / cells,
 // which differs from Delta_0 = h_0 / eta by at most Delta_0 / (2 L) relatively; h_k stays
@@ -40,7 +40,7 @@ inline constexpr int max_supported_level = 10;
 
 struct LevelHierarchy {
   double h0 = 0.0;    // smoothing length of level 0 (length)
-  double eta = 1.5;   // h / Delta, the same on every level (METHOD.md sweeps 1.2, 1.5, 2.0)
+  double eta = 1.5;   // h / Delta, the same on every level (docs/method.md sec. 2)
   int max_level = 0;  // K: levels 0 ... K
 
   // Throws std::invalid_argument unless h0 > 0, eta > 0 (finite) and 0 <= K <= 10.

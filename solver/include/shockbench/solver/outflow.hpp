@@ -1,8 +1,8 @@
 #pragma once
-// Outflow through one face of the box (METHOD.md sec. 5): particles leave through the face, are
-// deleted a margin beyond it, and a zero-gradient ghost layer beyond the deletion plane (shifted
-// copies, and with departures the departed particles themselves) completes the kernel sums of
-// the particles still there.
+// Outflow through one face of the box (docs/method.md sec. 5): particles leave through the face,
+// are deleted a margin beyond it, and a zero-gradient ghost layer beyond the deletion plane
+// (shifted copies, and with departures the departed particles themselves) completes the kernel sums
+// of the particles still there.
 //
 // Geometry along the outflow axis (upper face, flow along +axis; mirrored for a lower face):
 //   x_out                the outflow face (the end of the measured domain)

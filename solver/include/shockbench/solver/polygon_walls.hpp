@@ -1,6 +1,6 @@
 #pragma once
 // Slip walls along the outlines of solid bodies in 2D (body.hpp), by mirror ghost particles
-// (METHOD.md sec. 5): the generalisation of box_walls.hpp to inclined walls and corners.
+// (docs/method.md sec. 5): the generalisation of box_walls.hpp to inclined walls and corners.
 //
 // Rule. For each parent particle p (outside every body) and each segment s of a body with
 // distance(p, s) < reach, the candidate ghost is the mirror image of p across the line of s,

@@ -1,6 +1,6 @@
 #pragma once
-// Dynamic refinement of the stepwise levels, evaluated at regularization time (METHOD.md sec. 2
-// item 2): an indicator r_i = h_i |grad f|_i / f_i, f = density or pressure; coarse cells where
+// Dynamic refinement of the stepwise levels, evaluated at regularization time (docs/method.md sec.
+// 2 item 2): an indicator r_i = h_i |grad f|_i / f_i, f = density or pressure; coarse cells where
 // r > r_up go to the finest level K, with a buffer of >= 2 coarse smoothing lengths around them;
 // cells where r < r_down are coarsened; cells in between keep their previous level (hysteresis).
 // Static regions and grading (level_grading.hpp) are applied on top.

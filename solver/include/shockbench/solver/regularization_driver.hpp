@@ -1,8 +1,8 @@
 #pragma once
-// The regularization driver of Regularized SPH (METHOD.md sec. 3): decides after each step whether
-// to regularize (RegularizationTrigger: every N_reg steps, lattice displacement, partition-of-unity
-// error), makes the level field (static regions, optional dynamic refinement, grading), the level
-// lattices, transfers the particles (regularize.hpp) and hands the new set to
+// The regularization driver of Regularized SPH (docs/method.md sec. 3): decides after each step
+// whether to regularize (RegularizationTrigger: every N_reg steps, lattice displacement,
+// partition-of-unity error), makes the level field (static regions, optional dynamic refinement,
+// grading), the level lattices, transfers the particles (regularize.hpp) and hands the new set to
 // Simulation::remap(). It lives beside the Simulation, not inside it: a run loop calls
 //
 //   Simulation sim(...);  Regularizer reg(plan, sim.boundary());

@@ -1,6 +1,6 @@
 #pragma once
-// When to regularize (METHOD.md sec. 3.1): every N_reg steps, or when the particles have become
-// disordered, measured by
+// When to regularize (docs/method.md sec. 3.1): every N_reg steps, or when the particles have
+// become disordered, measured by
 //   displacement   max_i |x_i - x_i^lattice| / Delta_i, the largest drift from the lattice node
 //                  the particle was put on at the last regularization, in units of its lattice
 //                  spacing Delta_i = h_i / eta (trigger at delta ~ 0.25);

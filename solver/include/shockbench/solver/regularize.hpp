@@ -1,10 +1,10 @@
 #pragma once
-// Regularization of Regularized SPH (METHOD.md sec. 3): the old particles are replaced by new ones
-// on the level lattices (level_nodes.hpp), their mass, momentum and energy transferred by one of
-// two rules.
+// Regularization of Regularized SPH (docs/method.md sec. 3): the old particles are replaced by new
+// ones on the level lattices (level_nodes.hpp), their mass, momentum and energy transferred by one
+// of two rules.
 //
-// scatter (METHOD.md sec. 3.3), the default: each old particle j spreads itself over the nodes k
-// in its support with normalised weights
+// scatter (docs/method.md sec. 3.3), the default: each old particle j spreads itself over the nodes
+// k in its support with normalised weights
 //     w_kj = V_k W(y_k - x_j, h_j) / sum_k' V_k' W(y_k' - x_j, h_j),   sum_k w_kj = 1,
 //     m_k = sum_j w_kj m_j,   (m v)_k = sum_j w_kj m_j v_j,   E_k = sum_j w_kj E_j,
 //     E_j = m_j (u_j + |v_j|^2 / 2),   v_k = (m v)_k / m_k,   u_k = E_k / m_k - |v_k|^2 / 2.
@@ -39,11 +39,11 @@
 //   with the corrected weights) is set to 0 and counted.
 //
 // The kernel W_kj of either rule (TransferSmoothing): the old particle's, W(y_k - x_j, h_j), as
-// METHOD.md sec. 3.3 writes it (default); or a symmetric pair kernel of level_pair.hpp with the
-// node's h_k, W((h_j + h_k)/2) or [W(h_j) + W(h_k)]/2, the kernels of the hydro pair loops. They
-// differ only where old and new levels differ. m4prime (scatter only): the interpolating
+// docs/method.md sec. 3.3 writes it (default); or a symmetric pair kernel of level_pair.hpp with
+// the node's h_k, W((h_j + h_k)/2) or [W(h_j) + W(h_k)]/2, the kernels of the hydro pair loops.
+// They differ only where old and new levels differ. m4prime (scatter only): the interpolating
 // remeshing kernel of Monaghan 1985 / Koumoutsakos (Chaniotis, Poulikakos & Koumoutsakos 2002,
-// "Remeshed SPH", METHOD.md sec. 3.3), a tensor product over the axes at the node's spacing
+// "Remeshed SPH", docs/method.md sec. 3.3), a tensor product over the axes at the node's spacing
 // Delta_k: W_kj = prod_a M4'(|y_k,a - x_j,a| / Delta_k) / Delta_k^d,
 //   M4'(s) = 1 - 5/2 s^2 + 3/2 s^3 (s < 1), (2 - s)^2 (1 - s) / 2 (1 <= s < 2), 0 beyond;
 // it reproduces polynomials to second degree on a lattice and is the identity for particles on

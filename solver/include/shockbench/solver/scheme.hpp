@@ -44,11 +44,11 @@ namespace shockbench::solver {
 enum class SmoothingMode {
   fixed,     // h is left unchanged by the density pass; Omega = 1
   adaptive,  // grad-h: h = eta (m/rho)^(1/d) solved with rho (Price 2012 sec. 2.6)
-  stepwise,  // Regularized SPH levels (METHOD.md sec. 2): h = h_0 2^-level, set by the
+  stepwise,  // Regularized SPH levels (docs/method.md sec. 2): h = h_0 2^-level, set by the
              // regularization (regularize.hpp) and left unchanged by the density pass; Omega = 1
 };
 
-// The kernel a pair (i, j) uses in the density sum and the pressure force (METHOD.md sec. 2
+// The kernel a pair (i, j) uses in the density sum and the pressure force (docs/method.md sec. 2
 // item 3, level_pair.hpp). `own`: each side its own h, as the momentum form says (gather density
 // rho_i = sum m_j W(h_i)); the others need SmoothingMode::stepwise and make density and force
 // symmetric in i, j: rho_i = sum m_j W_ij, dv_i/dt = -sum m_j (P_i/rho_i^2 + P_j/rho_j^2

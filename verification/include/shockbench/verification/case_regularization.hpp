@@ -1,5 +1,5 @@
 #pragma once
-// The Regularization section of a case or variant (Regularized SPH, METHOD.md secs. 2-3): when
+// The Regularization section of a case or variant (Regularized SPH, docs/method.md secs. 2-3): when
 // `enabled: true`, a run regularizes onto the level lattices (solver/regularization_driver.hpp).
 // Keys (defaults in brackets):
 //   enabled [false]             the switch; without it the section is ignored (a case file may

@@ -3,7 +3,7 @@
 // points where the particle density, interpolated linearly between neighbouring particles,
 // crosses 90% and 10% of the exact jump (rho_right + 0.9 (rho_left - rho_right), then + 0.1),
 // searched between the midpoints to the neighbouring waves. Regularization is meant to keep the
-// contact sharp (METHOD.md sec. 3); this is the figure that says whether it does.
+// contact sharp (docs/method.md sec. 3); this is the figure that says whether it does.
 
 #include <span>
 #include <vector>

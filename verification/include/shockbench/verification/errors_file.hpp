@@ -1,5 +1,5 @@
 #pragma once
-// The errors file of a run (ARCHITECTURE.md "Files"): one row per (case, variant, resolution,
+// The errors file of a run (docs/output-files.md): one row per (case, variant, resolution,
 // field, weighting, profile) with the norms and what they were taken over. CSV for people, JSON
 // for tools; convergence fits read only these files.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The supersonic flow cases past solid bodies (METHOD.md sec. 4.1, 4.2): the oblique wedge
+// The supersonic flow cases past solid bodies (docs/method.md sec. 4.1, 4.2): the oblique wedge
 // (problem `wedge`) and the Mach 3 wind tunnel with a forward-facing step (`windtunnel_step`).
 // Both are 2D, start from a cubic lattice at the inflow state with the bodies cut out, and have a
 // supersonic inflow buffer on the left face and an outflow on the right (the wedge also at the
