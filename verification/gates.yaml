@@ -268,6 +268,41 @@
   max: 8.0e-3
   reason: "Phantom's 3D Sod at the same resolution (quintic, close-packed, hfact 1.0) gives 7.36e-3; measured 7.65e-3, margin 4.5%"
 
+- id: sod-2d-quintic-no-conductivity-density-L1-order
+  case: sod
+  dim: 2
+  variant: quintic-no-conductivity
+  ladder: [100, 200, 400, 800]
+  quantity: order
+  field: rho
+  norm: L1
+  weighting: particle
+  min: 0.78
+  reason: "first order for a discontinuous solution, the variant that resolves the stretched lattice and leaves the rarefaction undiffused; measured 0.80, margin 0.02"
+
+- id: sod-3d-quintic-no-conductivity-density-L1-order
+  case: sod
+  dim: 3
+  variant: quintic-no-conductivity
+  ladder: [64, 128, 256]
+  quantity: order
+  field: rho
+  norm: L1
+  weighting: particle
+  min: 0.8
+  reason: "first order for a discontinuous solution; measured 0.98, margin 0.18"
+
+- id: sod-3d-quintic-no-conductivity-density-L1-128
+  case: sod
+  dim: 3
+  variant: quintic-no-conductivity
+  resolution: 128
+  quantity: norm
+  field: rho
+  norm: L1
+  max: 7.4e-3
+  reason: "at most Phantom's 7.36e-3 for its 3D Sod at the same resolution (quintic, close-packed, hfact 1.0, with conductivity); measured 5.79e-3, margin 22%"
+
 - id: sod-3d-binned-density-L1-vs-1d
   case: sod
   dim: 3

@@ -90,6 +90,21 @@ quintic:
     beta: 2.0
     conductivity: true
 
+quintic-no-conductivity:
+  Variant:
+    description: "quintic without artificial conductivity: its 2D and 3D shock tubes converge at first order (docs/method.md sec. 9)"
+  Scheme:
+    kernel: quintic
+    eta: 1.0
+    smoothing: adaptive
+    momentum: grad_h
+    viscosity: signal_velocity
+    viscosity_switch: morris_monaghan
+    alpha: 1.0
+    alpha_min: 0.1
+    beta: 2.0
+    conductivity: false
+
 fixed-h:
   Variant:
     description: "standard with a fixed smoothing length h = eta dx of the initial lattice"
