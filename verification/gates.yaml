@@ -514,8 +514,7 @@
   metric: shock_radius_error
   absolute: true
   max: 0.02
-  label: slow
-  reason: "the finest 2D rung: within 2% of the exact radius; measured -0.58% (66049 particles, 336 s), margin 1.4%"
+  reason: "the finest 2D rung: within 2% of the exact radius; measured -0.58% (66049 particles), margin 1.4%"
 
 - id: sedov-3d-shock-radius-64
   case: sedov
@@ -525,8 +524,61 @@
   metric: shock_radius_error
   absolute: true
   max: 0.02
+  reason: "the finest 3D rung: within 2% of the exact radius; measured -0.05% (274625 particles), margin 1.95%"
+
+- id: sedov-2d-peak-density-256
+  case: sedov
+  dim: 2
+  resolution: 256
+  quantity: metric
+  metric: peak_density
+  min: 4.0
+  reason: "the binned peak grows toward the exact 6 with resolution (3.17, 3.89, 4.33 at 64, 128, 256); measured 4.33, margin 0.33"
+
+- id: sedov-3d-peak-density-64
+  case: sedov
+  dim: 3
+  resolution: 64
+  quantity: metric
+  metric: peak_density
+  min: 2.6
+  reason: "the binned peak grows toward the exact 6 (1.42, 2.09, 2.89 at 16, 32, 64); measured 2.89, margin 0.29"
+
+- id: sedov-2d-binned-density-L1-order
+  case: sedov
+  dim: 2
+  ladder: [64, 128, 256]
+  field: rho
+  norm: L1
+  weighting: bin
+  profile: binned-r
+  quantity: order
+  min: 0.45
+  reason: "below first order: the binned L1 stalls from 128 to 256 (0.0948, 0.0980) while the peak still grows, the shell's error dominating; a guard; measured 0.58, margin 0.13"
+
+- id: sedov-3d-binned-density-L1-order
+  case: sedov
+  dim: 3
+  ladder: [16, 32, 64]
+  field: rho
+  norm: L1
+  weighting: bin
+  profile: binned-r
+  quantity: order
+  min: 0.5
+  reason: "pre-asymptotic at 16-64 particles per unit length (0.519, 0.374, 0.219); measured 0.62, margin 0.12"
+
+- id: noh-3d-density-L1-order-25-50
+  case: noh
+  dim: 3
+  ladder: [25, 50]
+  quantity: order
+  field: rho
+  norm: L1
+  weighting: particle
+  min: 0.4
   label: slow
-  reason: "the finest 3D rung: within 2% of the exact radius; measured -0.13% (274625 particles, 637 s), margin 1.9%"
+  reason: "the 3D ladder: the shocked sphere is 5 and 10 particles across (L1 22.2, 15.7); measured 0.50, margin 0.1"
 
 - id: noh-2d-post-shock-density-200
   case: noh

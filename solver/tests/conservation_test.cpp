@@ -140,29 +140,37 @@ TEST(Conservation, UniformStateAtRestStaysAtRest) {
   }
 }
 
-TEST(Forces, GhostsActAsNeighboursOnlyAndDispatchMatchesTemplatedLoop) {
-  using K = Kernel<CubicSpline, 2>;
-  Scheme s;
-  s.viscosity_switch = ViscositySwitch::balsara;
-  s.conductivity = true;
-  ParticleSet<2> p = jittered<2>(10, s.eta, 0.3, 0.2, 0.8, 5);
-  const Box<2> box = unit_box<2>(true);
-  run_pipeline<K, 2>(p, box, s);
-  const ParticleSet<2> full = p;
-  const NeighbourList list = brute_force_neighbours(p, box, K::support);
-  const std::size_t n_active = p.size() / 3;
-  for (std::size_t i = 0; i < p.size(); ++i) p.dudt[i] = -99.0;
-  ForceWorkspace<2> work;
-  compute_forces(p, n_active, list, box, s, work);
-  EXPECT_EQ(work.v_sig.size(), n_active);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (i < n_active) {
-      // Library (dispatch) and test builds may contract to FMA differently: round-off only.
-      ASSERT_LE((p.a[i] - full.a[i]).norm(), 1e-13 * full.a[i].norm()) << i;
-      ASSERT_LE(std::abs(p.dudt[i] - full.dudt[i]), 1e-13 * std::abs(full.dudt[i])) << i;
-    } else {
-      ASSERT_EQ(p.dudt[i], -99.0) << "ghost " << i << " must not be written";
-    }
+TEST(Forces, GhostsActAsNeighboursOnlyAndDispatchMatchesTemplatedLoopForEveryKernel) {
+  for (const KernelType type : all_kernel_types) {
+    with_kernel<2>(type, [&]<typename K>() {
+      Scheme s;
+      s.kernel = type;
+      s.eta = default_eta_of(type);
+      s.viscosity_switch = ViscositySwitch::balsara;
+      s.conductivity = true;
+      ParticleSet<2> p = jittered<2>(10, s.eta, 0.3, 0.2, 0.8, 5);
+      const Box<2> box = unit_box<2>(true);
+      run_pipeline<K, 2>(p, box, s);
+      const ParticleSet<2> full = p;
+      const NeighbourList list = brute_force_neighbours(p, box, K::support);
+      const std::size_t n_active = p.size() / 3;
+      for (std::size_t i = 0; i < p.size(); ++i) p.dudt[i] = -99.0;
+      ForceWorkspace<2> work;
+      compute_forces(p, n_active, list, box, s, work);
+      EXPECT_EQ(work.v_sig.size(), n_active);
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        if (i < n_active) {
+          // Library (dispatch) and test builds may contract to FMA differently: round-off only.
+          EXPECT_LE((p.a[i] - full.a[i]).norm(), 1e-13 * full.a[i].norm())
+              << to_string(type) << " particle " << i;
+          EXPECT_LE(std::abs(p.dudt[i] - full.dudt[i]), 1e-13 * std::abs(full.dudt[i]))
+              << to_string(type) << " particle " << i;
+        } else {
+          EXPECT_EQ(p.dudt[i], -99.0) << to_string(type) << ": ghost " << i << " written";
+        }
+      }
+      return 0;
+    });
   }
 }
 

@@ -267,18 +267,25 @@ TEST(Density, RejectsInconsistentInputs) {
   EXPECT_THROW(run(4, {}, options), std::invalid_argument);
 }
 
-TEST(Density, RuntimeDispatchMatchesTemplatedLoop) {
-  ParticleSet<3> p = jittered<3>(6, 1.2, 0.3, 0.2, 0.5, 11);
-  ParticleSet<3> q = p;
-  const Box<3> box = unit_box<3>(true);
-  const NeighbourList list = brute_force_neighbours(p, box, 2.0 * Cubic3::support);
-  DensityWorkspace<3> work;
-  const Scheme s;
-  density_loop<Cubic3, 3>(p, p.size(), list, {}, box, s, work);
-  compute_density(q, q.size(), list, {}, box, s, work);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    ASSERT_EQ(p.rho[i], q.rho[i]);
-    ASSERT_EQ(p.h[i], q.h[i]);
+TEST(Density, RuntimeDispatchMatchesTemplatedLoopForEveryKernel) {
+  for (const KernelType type : all_kernel_types) {
+    Scheme s;
+    s.kernel = type;
+    s.eta = default_eta_of(type);
+    ParticleSet<3> p = jittered<3>(6, s.eta, 0.3, 0.2, 0.5, 11);
+    ParticleSet<3> q = p;
+    const Box<3> box = unit_box<3>(true);
+    const NeighbourList list = brute_force_neighbours(p, box, 2.0 * support_of(type));
+    DensityWorkspace<3> work;
+    with_kernel<3>(type, [&]<typename K>() {
+      density_loop<K, 3>(p, p.size(), list, {}, box, s, work);
+      return 0;
+    });
+    compute_density(q, q.size(), list, {}, box, s, work);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      ASSERT_EQ(p.rho[i], q.rho[i]) << to_string(type) << " particle " << i;
+      ASSERT_EQ(p.h[i], q.h[i]) << to_string(type) << " particle " << i;
+    }
   }
 }
 

@@ -127,34 +127,29 @@ TEST(OutflowBoundary, UniformFlowThroughTheDomainKeepsTheExitDensity) {
   EXPECT_GT(removed, 230u);  // more than the initial content left through the exit
 }
 
-// Why not mirror images (outflow.hpp): at the phase where a row reaches the deletion plane, a
-// mirror layer puts every particle of that row on top of its own image.
-TEST(OutflowBoundary, MirrorLayerWouldFailWhereTheShiftedLayerIsExact) {
+TEST(OutflowBoundary, ShiftedLayerIsExactWhereTheLastRowMeetsThePlane) {
+  // The phase where a mirror image would meet its own particle: the last row (x = 0.975) sits
+  // 1e-3 spacing before the plane. The solver's shifted layer continues the lattice there.
   const double spacing = 1.0 / 20, rho = 1.0;
   const double h = CubicSpline::default_eta * spacing;
   const double reach = CubicSpline::support * h;
   const auto lattice = make_lattice<2>(LatticeType::cubic, Vec<2>(0, 0), Vec<2>(1, 0.5), spacing);
   const Box<2> channel{Vec<2>(-10, 0), Vec<2>(10, 0.5), {false, true}};
   const double rho_interior = interior_density(lattice, rho, h);
-  // The last row (x = 0.975) sits 1e-3 spacing before the plane.
   const double exit = 0.975 + 1e-3 * spacing;
   OutflowBoundary<2> outflow(OutflowSpec<2>{0, 1, exit, 0.0, spacing});
   auto shifted = lattice_particles<2>(lattice, rho, h, Vec<2>::Zero());
   const std::size_t n = shifted.size();
   outflow.make_ghosts(shifted, n, reach);
-  auto mirrored = lattice_particles<2>(lattice, rho, h, Vec<2>::Zero());
+  const auto density = summation_density(shifted, channel, n);
+  std::size_t checked = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (exit - mirrored.x[i][0] < reach) {
-      mirrored.push_back_from(mirrored, i);
-      mirrored.x.back()[0] = 2 * exit - mirrored.x[i][0];
-    }
+    if (shifted.x[i][0] < reach) continue;  // the channel's open upstream end has no layer
+    ++checked;
+    ASSERT_TRUE(close_rel(density[i], rho_interior, 1e-12, "density with the shifted layer"))
+        << "particle " << i << " at x = " << shifted.x[i][0];
   }
-  const std::size_t last = n - 1;  // lattice order: the last particle is in the last row
-  const double rho_shifted = summation_density(shifted, channel, n)[last];
-  const double rho_mirrored = summation_density(mirrored, channel, n)[last];
-  EXPECT_TRUE(close_rel(rho_shifted, rho_interior, 1e-12, "shifted layer at the plane"));
-  EXPECT_GT(rho_mirrored / rho_interior - 1.0, 0.2) << "mirror layer density " << rho_mirrored;
-  RecordProperty("mirror_layer_density_excess", std::to_string(rho_mirrored / rho_interior - 1));
+  EXPECT_GT(checked, n / 2);
 }
 
 // A stream whose rows are closer than the exit's row spacing (a post-shock region: compressed

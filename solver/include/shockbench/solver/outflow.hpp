@@ -14,15 +14,15 @@
 // Why translated copies, not mirror images. A mirror ghost (x -> 2 x_exit - x) is the standard
 // image for a wall, where particles stay at a distance from the plane. Here the flow crosses the
 // plane: a particle at x_exit - e has its mirror at x_exit + e, so every row that approaches the
-// plane meets its own image, and on a cubic lattice (2D, h = 1.2 Delta) the density of that row
-// rises by up to 57% at the phase where it reaches the plane (outflow_test). A copy shifted by L
-// instead continues the particle distribution seamlessly whenever L is a multiple of the local
-// row spacing (exactly, for a lattice: outflow_test), whatever the lattice phase. The copy
-// carries its parent's velocity (not reversed) and every other field unchanged: a zero-gradient
-// (free) condition for a supersonic exit, where nothing propagates back upstream. The price: a
-// state that varies along the axis is repeated with period L beyond x_exit, a jump of L dq/dx at
-// the plane, felt by margin particles only. Layer thickness: L = the smallest multiple of
-// spec.row_spacing that is >= the reach given to make_ghosts (row_spacing 0: L = reach).
+// plane meets its own image, and the density of that row rises by tens of percent at the phase
+// where it reaches the plane. A copy shifted by L instead continues the particle distribution
+// seamlessly whenever L is a multiple of the local row spacing (exactly, for a lattice:
+// outflow_test), whatever the lattice phase. The copy carries its parent's velocity (not reversed)
+// and every other field unchanged: a zero-gradient (free) condition for a supersonic exit, where
+// nothing propagates back upstream. The price: a state that varies along the axis is repeated with
+// period L beyond x_exit, a jump of L dq/dx at the plane, felt by margin particles only. Layer
+// thickness: L = the smallest multiple of spec.row_spacing that is >= the reach given to
+// make_ghosts (row_spacing 0: L = reach).
 //
 // Departures (spec.departure_mach >= 0). The shifted copies continue a distribution exactly
 // only when L is a multiple of its row period along the axis. Behind a shock the rows are closer
