@@ -60,6 +60,9 @@ TEST_F(VerifyCli, AFailingGateExitsOneAndIsListedFirstWithItsValue) {
   EXPECT_EQ(results["suite"], "quick");
   ASSERT_EQ(results["runs"].size(), 2u);
   EXPECT_EQ(results["runs"][0]["folder"], "runs/sod-1d-standard-n50");
+  // The final particle count under its one documented name.
+  EXPECT_EQ(results["runs"][0]["run"]["final_particles"], results["runs"][0]["run"]["particles"]);
+  EXPECT_FALSE(results["runs"][0]["run"].contains("particles_final"));
   EXPECT_TRUE(fs::exists(dir_ / "out" / "runs" / "sod-1d-standard-n100" / "errors.json"));
   ASSERT_EQ(results["gates"].size(), 2u);
   for (const auto& g : results["gates"]) {
