@@ -19,34 +19,33 @@ std::string dim_key(const std::string& base, int dim) {
   return base + "_" + std::to_string(dim) + "d";
 }
 
-// A key that may be given per dimension (end_time_2d) or for all (end_time).
-double per_dim_number(ParameterSet& p, const std::string& section, const std::string& key, int dim,
-                      Range range) {
+// The key to read of one that may be given per dimension (end_time_2d) or for all (end_time):
+// the per-dimension key wins, unless the general one was given on the command line.
+std::string key_for_dim(const ParameterSet& p, const std::string& section, const std::string& key,
+                        int dim) {
   const std::string specific = dim_key(key, dim);
-  // The per-dimension key wins, unless the general one was given on the command line.
   const bool general_from_command_line =
       p.source_of(section, key) == "--set" && p.source_of(section, specific) != "--set";
-  if (p.has(section, specific) && !general_from_command_line) {
-    return p.number(section, specific, range);
-  }
-  return p.number(section, key, range);
+  return p.has(section, specific) && !general_from_command_line ? specific : key;
 }
 
-// The same for a choice (lattice_3d or lattice).
+double per_dim_number(ParameterSet& p, const std::string& section, const std::string& key, int dim,
+                      Range range) {
+  return p.number(section, key_for_dim(p, section, key, dim), range);
+}
+
+// The same for a choice (lattice_3d or lattice); the general key is read either way, so a case
+// file may give both.
 std::string per_dim_choice(ParameterSet& p, const std::string& section, const std::string& key,
                            int dim, const std::vector<std::string>& allowed,
                            const std::string& fallback) {
-  const std::string specific = dim_key(key, dim);
-  const bool general_from_command_line =
-      p.source_of(section, key) == "--set" && p.source_of(section, specific) != "--set";
   const std::string general = p.choice(section, key, allowed, fallback);
-  if (p.has(section, specific) && !general_from_command_line) {
-    return p.choice(section, specific, allowed, fallback);
-  }
-  return general;
+  const std::string chosen = key_for_dim(p, section, key, dim);
+  return chosen == key ? general : p.choice(section, chosen, allowed, fallback);
 }
 
 const std::vector<std::string> kLattices = {"cubic", "close_packed", "body_centred"};
+constexpr long long kTransverseRows = 6;  // the Sod tube's right-side rows when a case gives none
 
 std::vector<int> case_dims(ParameterSet& p) {
   std::vector<int> dims;
@@ -108,7 +107,8 @@ sv::InitialConditions<Dim> sod_initial(ParameterSet& p, const CaseSettings& s) {
                          + ": InitialConditions: need x_min < x_diaphragm < x_max");
   }
   q.lattice = sv::parse_lattice(per_dim_choice(p, kIC, "lattice", Dim, kLattices, "cubic"));
-  q.transverse_rows = int(p.integer(kIC, "transverse_rows", Range::closed(2, 4096), 6));
+  q.transverse_rows =
+      int(p.integer(kIC, "transverse_rows", Range::closed(2, 4096), kTransverseRows));
   q.x_faces = sv::parse_face_kind(p.choice(kIC, "x_faces", {"wall", "open"}, "wall"));
   q.smoothing_width = p.number(kIC, "smoothing_width", Range::non_negative(), 0.0);
   q.eta = s.scheme.eta;
@@ -212,7 +212,7 @@ double particle_estimate(ParameterSet& p, const CaseSettings& s) {
         r.number(kIC, "x_max", Range{}, 0.5) - r.number(kIC, "x_min", Range{}, -0.5);
     const double ratio =
         r.number(kIC, "rho_left", Range{}, 1.0) / r.number(kIC, "rho_right", Range{}, 1.0);
-    const double rows = r.number(kIC, "transverse_rows", Range{}, 6.0);
+    const double rows = r.number(kIC, "transverse_rows", Range{}, double(kTransverseRows));
     const double across = rows * std::pow(std::abs(ratio), 1.0 / s.dim) + 2.0;
     return std::abs(length) * n * std::pow(across, s.dim - 1);
   }
@@ -280,7 +280,6 @@ PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& re
       p.flag("Run", "defer_removals", true) && !out.regularization.has_value();
   // The machine's available memory is not recorded as a key: it would enter the configuration
   // hash, and a suite could not be resumed.
-  constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
   const double memory_limit = p.has("Run", "memory_limit")
                                   ? p.number("Run", "memory_limit", Range::positive()) * kGiB
                                   : available_memory_bytes();

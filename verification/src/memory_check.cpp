@@ -29,12 +29,11 @@ double available_memory_bytes() {
 void check_memory(double particles, int dim, double limit_bytes) {
   const double need = particles * bytes_per_particle(dim);
   if (std::isfinite(need) && need <= limit_bytes) return;
-  constexpr double GiB = 1024.0 * 1024.0 * 1024.0;
   char line[320];
   std::snprintf(line, sizeof line,
                 "--resolution: %.3g particles need about %.3g GiB; %.3g GiB are available (a "
                 "larger Run:memory_limit in GiB allows more)",
-                particles, need / GiB, limit_bytes / GiB);
+                particles, need / kGiB, limit_bytes / kGiB);
   throw ParameterError(line);
 }
 

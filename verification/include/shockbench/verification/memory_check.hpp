@@ -6,8 +6,10 @@
 
 namespace shockbench::verification {
 
-// Bytes a particle costs a run of this dimension, fields and neighbour lists together (an upper
-// estimate: a 3D run at 48^3 measured 1.4 kB per particle).
+inline constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
+
+// Bytes a particle costs a run of this dimension, fields and neighbour lists together: an upper
+// estimate, since the check only has to refuse what cannot fit.
 double bytes_per_particle(int dim);
 
 // MemAvailable of /proc/meminfo, else the physical memory; 0 when neither can be read.
