@@ -20,17 +20,19 @@ function(shockbench_hot_target target)
   target_compile_options(${target} PRIVATE -fno-math-errno)
 endfunction()
 
-# A library folder: include/ is public, every src/*.cpp is part of it. Files are globbed
+# A library folder: include/ is public, every src/<module>/*.cpp is part of it, and the headers
+# beside the sources are private to it (included as "<module>/name.hpp"). Files are globbed
 # (CONFIGURE_DEPENDS re-checks at each build) so that adding a one-idea file needs no CMake edit.
 function(shockbench_library name dir)
-  file(GLOB sources CONFIGURE_DEPENDS ${dir}/src/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/src/*.cpp)
   add_library(${name} STATIC ${sources})
-  target_include_directories(${name} PUBLIC ${dir}/include)
+  target_include_directories(${name} PUBLIC ${dir}/include PRIVATE ${dir}/src)
   shockbench_warnings(${name})
   shockbench_hot_target(${name})
 endfunction()
 
-# Test executables of a folder, one per label, by file-name suffix:
+# Test executables of a folder, one per label, by file-name suffix (tests/<module>/ mirrors
+# src/<module>/; helpers live in tests/support/):
 #   tests/*_test.cpp -> unit, tests/*_accuracy.cpp -> accuracy,
 #   tests/*_regression.cpp -> regression, tests/*_slow.cpp -> slow.
 # Each GoogleTest case becomes its own ctest test carrying the label.
@@ -40,11 +42,11 @@ function(shockbench_tests prefix dir)
     string(REPLACE ":" ";" pair ${kind})
     list(GET pair 0 suffix)
     list(GET pair 1 label)
-    file(GLOB sources CONFIGURE_DEPENDS ${dir}/tests/*_${suffix}.cpp)
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/tests/*_${suffix}.cpp)
     if(sources)
       set(exe ${prefix}_${label}_tests)
       add_executable(${exe} ${sources})
-      target_include_directories(${exe} PRIVATE ${dir}/tests ${PROJECT_SOURCE_DIR}/testing)
+      target_include_directories(${exe} PRIVATE ${dir}/tests ${dir}/src ${PROJECT_SOURCE_DIR}/testing)
       target_link_libraries(${exe} PRIVATE ${libs} GTest::gtest GTest::gmock GTest::gtest_main)
       shockbench_warnings(${exe})
       set_target_properties(${exe} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

@@ -2,7 +2,7 @@
 # (`shockbench perf dashboard`) draws each "max" target as a line on its benchmark's plot and lists
 # every target with met / missed for the newest record that has the benchmark.
 #
-# Keys of an entry (verification/include/shockbench/verification/perf_targets.hpp):
+# Keys of an entry (perf/include/shockbench/perf/targets.hpp):
 #   label        what the dashboard shows
 #   benchmark    the exact Google Benchmark run name
 #   quantity     a user counter of that benchmark (time/pair, s_per_particle: seconds per item),

@@ -30,14 +30,16 @@ set(shockbench_flags "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${C
 if(SHOCKBENCH_NATIVE)
   string(APPEND shockbench_flags " -march=native")
 endif()
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/build_info.cpp PROPERTIES
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/config/build_info.cpp PROPERTIES
   COMPILE_DEFINITIONS "SHOCKBENCH_BUILD_FLAGS=\"${shockbench_flags}\"")
 target_link_libraries(shockbench_verification PUBLIC shockbench_solver shockbench_reference
                       CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp)
 
-file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+# The program: one file per command in app/src, on top of this library and perf/'s (record,
+# compare, dashboard).
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/src/*.cpp)
 add_executable(shockbench ${app_sources})
-target_link_libraries(shockbench PRIVATE shockbench_verification)
+target_link_libraries(shockbench PRIVATE shockbench_verification shockbench_perf)
 shockbench_warnings(shockbench)
 # What `shockbench perf record` writes into each record about the build (the bench_* suites are
 # built in the same tree with the same flags plus SHOCKBENCH_HOT_FLAGS), and where `shockbench
@@ -57,11 +59,15 @@ target_compile_definitions(shockbench PRIVATE
   SHOCKBENCH_HOT_FLAGS="${record_hot_flags}")
 
 shockbench_tests(verification ${CMAKE_CURRENT_SOURCE_DIR} shockbench_verification)
-# Command-line tests run the built program.
-foreach(label unit accuracy regression slow)
-  if(TARGET verification_${label}_tests)
-    add_dependencies(verification_${label}_tests shockbench)
-    target_compile_definitions(verification_${label}_tests PRIVATE
+# The program's command-line tests (app/tests) run the built program; perf/'s test records make
+# the history it reads.
+shockbench_tests(app ${CMAKE_CURRENT_SOURCE_DIR}/app shockbench_verification shockbench_perf)
+target_include_directories(app_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/perf/tests)
+foreach(target IN ITEMS verification_unit_tests verification_accuracy_tests
+               verification_regression_tests verification_slow_tests app_unit_tests)
+  if(TARGET ${target})
+    add_dependencies(${target} shockbench)
+    target_compile_definitions(${target} PRIVATE
                                SHOCKBENCH_EXE="$<TARGET_FILE:shockbench>"
                                SHOCKBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()

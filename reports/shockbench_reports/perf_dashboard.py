@@ -2,7 +2,7 @@
 
 Everything it shows comes from perf_summary.json, written by `shockbench perf dashboard`: the
 medians, quartiles, control normalisation, regression verdicts and target status are computed
-there (C++, verification/perf_dashboard_summary.hpp) and only drawn here, so a "regression" has
+there (C++, perf/include/shockbench/perf/dashboard_summary.hpp) and only drawn here, so a "regression" has
 one definition. The page needs no network: the PNGs sit next to index.html.
 """
 

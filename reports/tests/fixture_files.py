@@ -1,5 +1,5 @@
 """Writers for the fixture: the files of one run, in the layout of docs/output-files.md and of the
-solver's snapshot writer (solver/include/shockbench/solver/snapshot.hpp, snapshot_reference.hpp)."""
+solver's snapshot writer (solver/include/shockbench/solver/io/snapshot.hpp, snapshot_reference.hpp)."""
 
 import csv
 import json

@@ -1,0 +1,28 @@
+#pragma once
+// A snapshot as a restart file: the integrator state of a Simulation goes into the snapshot's
+// /RunState (beside Step, Time and TimeStep), and comes back out to build a restarted
+// Simulation that repeats the uninterrupted run bit for bit (simulation.hpp explains why).
+
+#include <shockbench/solver/io/snapshot.hpp>
+#include <shockbench/solver/stepping/simulation.hpp>
+
+namespace shockbench::solver {
+
+// Sets time, step, dt and run_state of `metadata` from the simulation (keys DtLast,
+// BoundaryImpulse<k>, InitialMass, InitialMomentum<k>, InitialKinetic, InitialThermal; with open
+// boundaries or the corner fix also InflowRowsJoined, NetMass, NetMomentum<k>, NetKinetic,
+// NetThermal, BoundaryWork, which restart_state reads as 0 when absent).
+template <int Dim>
+void record_run_state(const Simulation<Dim>& simulation, SnapshotMetadata<Dim>& metadata);
+
+template <int Dim>
+struct RestartState {
+  RunState state;
+  ConservedTotals<Dim> initial;
+};
+
+// Reads it back; throws std::runtime_error naming the missing /RunState attribute.
+template <int Dim>
+RestartState<Dim> restart_state(const SnapshotMetadata<Dim>& metadata);
+
+}  // namespace shockbench::solver

@@ -1,0 +1,73 @@
+#include <stdexcept>
+#include <string>
+
+#include <shockbench/solver/boundaries/wall_spec.hpp>
+
+namespace shockbench::solver {
+
+FaceKind parse_face_kind(std::string_view name) {
+  if (name == "periodic") return FaceKind::periodic;
+  if (name == "wall") return FaceKind::wall;
+  if (name == "open") return FaceKind::open;
+  throw std::invalid_argument("face kind '" + std::string(name)
+                              + "' is unknown (allowed: periodic, wall, open)");
+}
+
+std::string_view to_string(FaceKind kind) {
+  switch (kind) {
+    case FaceKind::periodic:
+      return "periodic";
+    case FaceKind::wall:
+      return "wall";
+    case FaceKind::open:
+      return "open";
+  }
+  return "unknown";
+}
+
+template <int Dim>
+bool WallSpec<Dim>::has_walls() const {
+  for (int k = 0; k < Dim; ++k) {
+    if (is_wall(k, 0) || is_wall(k, 1)) return true;
+  }
+  return false;
+}
+
+template <int Dim>
+void WallSpec<Dim>::validate() const {
+  for (int k = 0; k < Dim; ++k) {
+    const std::string axis = "axis " + std::to_string(k);
+    if (!(box.hi[k] > box.lo[k])) {
+      throw std::invalid_argument("WallSpec.box: hi must exceed lo on " + axis);
+    }
+    const bool lo_periodic = faces[k][0] == FaceKind::periodic;
+    const bool hi_periodic = faces[k][1] == FaceKind::periodic;
+    if (lo_periodic != hi_periodic) {
+      throw std::invalid_argument("WallSpec.faces: " + axis
+                                  + " must be periodic at both faces or at neither");
+    }
+    if (box.periodic[k] != lo_periodic) {
+      throw std::invalid_argument("WallSpec.box.periodic disagrees with WallSpec.faces on " + axis);
+    }
+  }
+}
+
+template <int Dim>
+WallSpec<Dim> WallSpec<Dim>::with_axes(const Vec<Dim>& lo, const Vec<Dim>& hi,
+                                       const std::array<FaceKind, Dim>& per_axis) {
+  WallSpec spec;
+  spec.box.lo = lo;
+  spec.box.hi = hi;
+  for (int k = 0; k < Dim; ++k) {
+    spec.faces[k] = {per_axis[k], per_axis[k]};
+    spec.box.periodic[k] = per_axis[k] == FaceKind::periodic;
+  }
+  spec.validate();
+  return spec;
+}
+
+template struct WallSpec<1>;
+template struct WallSpec<2>;
+template struct WallSpec<3>;
+
+}  // namespace shockbench::solver

@@ -1,0 +1,41 @@
+// Run-time kernel dispatch of the density and force passes, instantiated once here for every
+// kernel and dimension so that callers pay neither the compile time nor a per-pair branch.
+
+#include <shockbench/solver/hydro/density.hpp>
+#include <shockbench/solver/hydro/forces.hpp>
+#include <shockbench/solver/kernels/kernel_type.hpp>
+
+namespace shockbench::solver {
+
+template <int Dim>
+DensityReport compute_density(ParticleSet<Dim>& particles, std::size_t n_active,
+                              const NeighbourList& list, std::span<const double> reach,
+                              const Box<Dim>& box, const Scheme& scheme,
+                              DensityWorkspace<Dim>& work, const DensityOptions& options) {
+  scheme.validate();
+  return with_kernel<Dim>(scheme.kernel, [&]<typename K>() {
+    return density_loop<K, Dim>(particles, n_active, list, reach, box, scheme, work, options);
+  });
+}
+
+template <int Dim>
+void compute_forces(ParticleSet<Dim>& particles, std::size_t n_active, const NeighbourList& list,
+                    const Box<Dim>& box, const Scheme& scheme, ForceWorkspace<Dim>& work) {
+  scheme.validate();
+  with_kernel<Dim>(scheme.kernel, [&]<typename K>() {
+    force_loop<K, Dim>(particles, n_active, list, box, scheme, work);
+  });
+}
+
+#define SHOCKBENCH_INSTANTIATE(D)                                                                  \
+  template DensityReport compute_density<D>(ParticleSet<D>&, std::size_t, const NeighbourList&,    \
+                                            std::span<const double>, const Box<D>&, const Scheme&, \
+                                            DensityWorkspace<D>&, const DensityOptions&);          \
+  template void compute_forces<D>(ParticleSet<D>&, std::size_t, const NeighbourList&,              \
+                                  const Box<D>&, const Scheme&, ForceWorkspace<D>&);
+SHOCKBENCH_INSTANTIATE(1)
+SHOCKBENCH_INSTANTIATE(2)
+SHOCKBENCH_INSTANTIATE(3)
+#undef SHOCKBENCH_INSTANTIATE
+
+}  // namespace shockbench::solver

@@ -1,0 +1,93 @@
+#include <stdexcept>
+#include <string>
+
+#include <shockbench/solver/io/restart.hpp>
+
+namespace shockbench::solver {
+namespace {
+
+double attribute(const AttributeList& list, const std::string& key) {
+  for (const auto& [k, v] : list) {
+    if (k != key) continue;
+    if (const double* d = std::get_if<double>(&v)) return *d;
+    if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return double(*i);
+    throw std::runtime_error("restart: /RunState " + key + " is not a number");
+  }
+  throw std::runtime_error("restart: /RunState " + key + " is missing (not a ShockBench restart "
+                           "file, or written by an older version)");
+}
+
+// An attribute that only runs with open boundaries write: 0 if absent.
+double optional_attribute(const AttributeList& list, const std::string& key) {
+  for (const auto& [k, v] : list) {
+    if (k == key) return attribute(list, key);
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+template <int Dim>
+void record_run_state(const Simulation<Dim>& simulation, SnapshotMetadata<Dim>& metadata) {
+  const RunState& s = simulation.state();
+  metadata.time = s.time;
+  metadata.step = s.step;
+  metadata.dt = s.dt_next;
+  const ConservedTotals<Dim>& initial = simulation.initial_totals();
+  AttributeList& a = metadata.run_state;
+  a.emplace_back("DtLast", s.dt_last);
+  for (int k = 0; k < Dim; ++k) {
+    a.emplace_back("BoundaryImpulse" + std::to_string(k), s.boundary_impulse[k]);
+  }
+  a.emplace_back("InitialMass", initial.mass);
+  for (int k = 0; k < Dim; ++k) {
+    a.emplace_back("InitialMomentum" + std::to_string(k), initial.momentum[k]);
+  }
+  a.emplace_back("InitialKinetic", initial.kinetic);
+  a.emplace_back("InitialThermal", initial.thermal);
+  if (simulation.boundaries().open() || simulation.boundaries().corner_fix.options.enabled) {
+    a.emplace_back("InflowRowsJoined", s.inflow_rows_joined);
+    a.emplace_back("NetMass", s.net_mass);
+    for (int k = 0; k < Dim; ++k) {
+      a.emplace_back("NetMomentum" + std::to_string(k), s.net_momentum[k]);
+    }
+    a.emplace_back("NetKinetic", s.net_kinetic);
+    a.emplace_back("NetThermal", s.net_thermal);
+    a.emplace_back("BoundaryWork", s.boundary_work);
+  }
+}
+
+template <int Dim>
+RestartState<Dim> restart_state(const SnapshotMetadata<Dim>& metadata) {
+  RestartState<Dim> r;
+  r.state.time = metadata.time;
+  r.state.step = metadata.step;
+  r.state.dt_next = metadata.dt;
+  const AttributeList& a = metadata.run_state;
+  r.state.dt_last = attribute(a, "DtLast");
+  for (int k = 0; k < Dim; ++k) {
+    r.state.boundary_impulse[k] = attribute(a, "BoundaryImpulse" + std::to_string(k));
+    r.initial.momentum[k] = attribute(a, "InitialMomentum" + std::to_string(k));
+  }
+  r.initial.mass = attribute(a, "InitialMass");
+  r.initial.kinetic = attribute(a, "InitialKinetic");
+  r.initial.thermal = attribute(a, "InitialThermal");
+  r.state.inflow_rows_joined = std::int64_t(optional_attribute(a, "InflowRowsJoined"));
+  r.state.net_mass = optional_attribute(a, "NetMass");
+  for (int k = 0; k < Dim; ++k) {
+    r.state.net_momentum[k] = optional_attribute(a, "NetMomentum" + std::to_string(k));
+  }
+  r.state.net_kinetic = optional_attribute(a, "NetKinetic");
+  r.state.net_thermal = optional_attribute(a, "NetThermal");
+  r.state.boundary_work = optional_attribute(a, "BoundaryWork");
+  return r;
+}
+
+template void record_run_state<1>(const Simulation<1>&, SnapshotMetadata<1>&);
+template void record_run_state<2>(const Simulation<2>&, SnapshotMetadata<2>&);
+template void record_run_state<3>(const Simulation<3>&, SnapshotMetadata<3>&);
+template RestartState<1> restart_state<1>(const SnapshotMetadata<1>&);
+template RestartState<2> restart_state<2>(const SnapshotMetadata<2>&);
+template RestartState<3> restart_state<3>(const SnapshotMetadata<3>&);
+
+}  // namespace shockbench::solver

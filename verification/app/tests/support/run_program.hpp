@@ -1,0 +1,51 @@
+#pragma once
+// Runs the built `shockbench` program (path from the build, SHOCKBENCH_EXE) with arguments, as a
+// user would from a shell, and captures its standard output, standard error and exit status.
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace shockbench::testing {
+
+struct ProgramResult {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+inline std::string read_whole(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// `arguments` is pasted into a shell command line after the program path; `input` (if not empty)
+// is fed to standard input.
+inline ProgramResult run_shockbench(const std::string& arguments, const std::string& input = {}) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("shockbench_cli_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path in = dir / "stdin", out = dir / "stdout", err = dir / "stderr";
+  {
+    std::ofstream f(in, std::ios::binary);
+    f << input;
+  }
+  const std::string command = std::string(SHOCKBENCH_EXE) + " " + arguments + " <" + in.string()
+                              + " >" + out.string() + " 2>" + err.string();
+  const int raw = std::system(command.c_str());
+  ProgramResult r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = read_whole(out);
+  r.err = read_whole(err);
+  fs::remove_all(dir);
+  return r;
+}
+
+}  // namespace shockbench::testing

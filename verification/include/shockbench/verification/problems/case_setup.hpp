@@ -1,0 +1,78 @@
+#pragma once
+// From a case file, a variant and the command line to everything a run needs: the initial
+// particles and boundaries, the scheme, the end time, the exact solution and the metrics.
+// All reading goes through one ParameterSet, so every key is validated where it is read and an
+// unknown key is an error naming its file before anything is written.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <shockbench/solver/core/scheme.hpp>
+#include <shockbench/solver/regularization/regularization_driver.hpp>
+#include <shockbench/solver/setups/initial_conditions.hpp>
+#include <shockbench/solver/stepping/simulation.hpp>
+#include <shockbench/verification/config/case_library.hpp>
+#include <shockbench/verification/config/parameter_set.hpp>
+#include <shockbench/verification/norms/error_norms.hpp>
+#include <shockbench/verification/problems/exact_solution.hpp>
+#include <shockbench/verification/problems/flow_cases.hpp>
+
+namespace shockbench::verification {
+
+struct CaseRequest {
+  std::string case_name;
+  int dim = 0;              // 0: the case's first dimension
+  double resolution = 0.0;  // 0: the case's default
+  std::string variant = "standard";
+  std::vector<std::string> overrides;  // "Section:key=value"
+};
+
+struct MetricsSpec {
+  ProfileCoordinate profile = ProfileCoordinate::x;
+  std::size_t bins = 100;
+  double window_lo = -1e300, window_hi = 1e300;  // norms only inside [lo, hi] of the coordinate
+  MaskSpec mask;
+};
+
+// The case as read: problem-independent settings.
+struct CaseSettings {
+  std::string case_name, problem, variant, variant_description, description;
+  int dim = 1;
+  double resolution = 0.0;
+  double end_time = 0.0;
+  int snapshots = 1;
+  solver::Scheme scheme;
+  solver::SimulationOptions options;
+  MetricsSpec metrics;
+};
+
+template <int Dim>
+struct PreparedCase {
+  CaseSettings settings;
+  solver::InitialConditions<Dim> initial;
+  // Regularized SPH: set when the Regularization section enables it (case_regularization.hpp).
+  std::optional<solver::RegularizationPlan<Dim>> regularization;
+  solver::BoundarySpec<Dim> boundary;  // initial.boundary, plus open faces and bodies if any
+  std::optional<FlowGeometry> flow;    // the flow cases past bodies (flow_cases.hpp)
+  ParameterSet parameters;             // the resolved configuration, every key read
+};
+
+// The dimension a request runs in (the case's first if the request says 0); throws
+// ParameterError if the case does not offer it.
+int resolve_dimension(const CaseLibrary& library, const CaseRequest& request);
+
+// Reads and validates everything; throws ParameterError (bad input) naming file, key and range.
+template <int Dim>
+PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& request);
+
+// The exact solution of a prepared case (Riemann for sod, Sedov, Noh) with the case's states.
+// Throws ParameterError for the flow cases (they have none: is_flow_problem).
+template <int Dim>
+ExactSolution exact_solution_of(const PreparedCase<Dim>& prepared);
+
+// Resolution ladder of a case in a dimension: "ladder" or "quick".
+std::vector<double> resolution_ladder(const CaseLibrary& library, const std::string& case_name,
+                                      int dim, const std::string& kind);
+
+}  // namespace shockbench::verification

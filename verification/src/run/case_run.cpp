@@ -1,0 +1,388 @@
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include <omp.h>
+
+#include <shockbench/solver/io/snapshot.hpp>
+#include <shockbench/solver/io/snapshot_reference.hpp>
+#include <shockbench/solver/io/xdmf.hpp>
+#include <shockbench/solver/stepping/conservation_log.hpp>
+#include <shockbench/verification/config/build_info.hpp>
+#include <shockbench/verification/norms/case_norms.hpp>
+#include <shockbench/verification/norms/flow_metrics.hpp>
+#include <shockbench/verification/run/atomic_file.hpp>
+#include <shockbench/verification/run/case_run.hpp>
+#include <shockbench/verification/run/progress.hpp>
+
+namespace shockbench::verification {
+namespace {
+
+namespace sv = shockbench::solver;
+
+std::string number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", v);
+  return buffer;
+}
+
+template <int Dim>
+sv::SnapshotMetadata<Dim> metadata(const PreparedCase<Dim>& prepared,
+                                   const sv::Simulation<Dim>& sim, std::int64_t next_output) {
+  sv::SnapshotMetadata<Dim> m;
+  m.time = sim.time();
+  m.step = sim.state().step;
+  m.dt = sim.state().dt_next;
+  m.next_output_index = next_output;
+  m.run_state = {{"DtLast", sim.state().dt_last}};
+  m.box = sim.boundary().box;
+  m.code_version = code_version();
+  m.git_commit = git_commit();
+  m.build_flags = build_flags();
+  const sv::Scheme& s = prepared.settings.scheme;
+  m.scheme_name = prepared.settings.variant;
+  m.scheme_reference = sv::describe(s);
+  m.kernel = std::string(sv::to_string(s.kernel));
+  m.eta = s.eta;
+  m.cfl = s.cfl;
+  for (const auto& [k, v] : sv::parameters(s)) {
+    if (k != "reference" && k != "kernel" && k != "eta" && k != "cfl") {
+      m.scheme_parameters.emplace_back(k, v);
+    }
+  }
+  m.scheme_parameters.emplace_back("integrator",
+                                   std::string(sv::to_string(sim.options().integrator)));
+  for (const auto& [k, v] : prepared.parameters.resolved()) m.parameters.emplace_back(k, v);
+  return m;
+}
+
+std::string snapshot_name(int index) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "snapshot_%04d", index);
+  return buffer;
+}
+
+template <int Dim>
+nlohmann::json totals_json(const sv::ConservedTotals<Dim>& t) {
+  std::vector<double> p(t.momentum.data(), t.momentum.data() + Dim);
+  return {{"mass", t.mass},
+          {"momentum", p},
+          {"kinetic", t.kinetic},
+          {"thermal", t.thermal},
+          {"total", t.total()}};
+}
+
+std::string summary_text(const RunOutcome& o, const CaseSettings& s, std::size_t particles) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%s %dD, variant %s, resolution %g: %zu particles, %s\n",
+                s.case_name.c_str(), s.dim, s.variant.c_str(), s.resolution, particles,
+                o.ok ? "finished" : "FAILED");
+  out += line;
+  if (!o.ok) return out + "  " + o.error + "\n";
+  const auto& run = o.run;
+  std::snprintf(line, sizeof line,
+                "  t = %g in %lld steps, %.2f s wall, %.1f neighbours/particle\n",
+                run["t_end"].get<double>(), run["steps"].get<long long>(),
+                run["wall_s"].get<double>(), run["mean_neighbours"].get<double>());
+  out += line;
+  std::snprintf(line, sizeof line, "  %-5s %-9s %-9s %12s %12s %12s   mask\n", "field", "weighting",
+                "profile", "L1", "L2", "Linf");
+  out += line;
+  for (const auto& r : o.errors) {
+    std::snprintf(line, sizeof line, "  %-5s %-9s %-9s %12.4e %12.4e %12.4e   %s\n",
+                  r.field.c_str(), r.weighting.c_str(), r.profile.c_str(), r.L1, r.L2, r.Linf,
+                  r.mask.c_str());
+    out += line;
+  }
+  const auto& worst = run["conservation"]["worst_relative_error"];
+  std::snprintf(line, sizeof line,
+                "  conservation (worst over the run, relative): mass %.2e, momentum %.2e, "
+                "energy %.2e\n",
+                worst["mass"].get<double>(), worst["momentum"].get<double>(),
+                worst["energy"].get<double>());
+  out += line;
+  for (const auto& [k, v] : o.metrics.items()) {
+    if (v.is_number()) {
+      std::snprintf(line, sizeof line, "  %s = %.6g\n", k.c_str(), v.get<double>());
+      out += line;
+    }
+  }
+  return out;
+}
+
+template <int Dim>
+void judge_exact(const ExactSolution& exact, const sv::Simulation<Dim>& sim, const CaseSettings& s,
+                 const std::filesystem::path& folder, RunOutcome& outcome, double wall_s) {
+  const double t = sim.time();
+  const SampledExact sampled =
+      sample_exact(sim.particles(), sim.n_real(), exact, t, s.metrics.profile);
+  ErrorRow base;
+  base.case_name = s.case_name;
+  base.variant = s.variant;
+  base.dim = Dim;
+  base.resolution = s.resolution;
+  base.time = t;
+  base.steps = std::size_t(sim.state().step);
+  base.wall_s = wall_s;
+  const auto jumps = exact.jump_positions(t);
+  outcome.errors = compute_error_rows(sampled, Dim, jumps, s.metrics, base);
+  outcome.metrics = case_metrics(s.problem, sampled, exact, t, s.metrics);
+
+  // The exact solution at the particles, with its jumps, in the last snapshot.
+  std::vector<sv::ReferenceColumn> columns = {{"coordinate", sampled.coordinate},
+                                              {"rho", sampled.rho},
+                                              {"u", sampled.u},
+                                              {"p", sampled.p},
+                                              {"e", sampled.e}};
+  sv::JumpTable table;
+  table.state_names = {"rho", "u", "p", "e"};
+  for (const auto& j : exact.jumps(t)) {
+    table.jumps.push_back({j.position,
+                           std::string(reference::to_string(j.kind)),
+                           {j.left.rho, j.left.u, j.left.p, j.left.e},
+                           {j.right.rho, j.right.u, j.right.p, j.right.e}});
+  }
+  sv::write_reference(folder / (snapshot_name(s.snapshots) + ".h5"), columns, table);
+
+  // The exact profile on a fine grid, for plots.
+  const bool radial = s.metrics.profile == ProfileCoordinate::r;
+  const auto [lo_it, hi_it] =
+      std::minmax_element(sampled.coordinate.begin(), sampled.coordinate.end());
+  const double lo = radial ? 0.0 : *lo_it, hi = *hi_it;
+  std::string csv = radial ? "r,rho,u,p,e\n" : "x,rho,u,p,e\n";
+  for (int i = 0; i < 2000; ++i) {
+    const double c = lo + (i + 0.5) * (hi - lo) / 2000.0;
+    const auto st = exact.at(c, t);
+    char line[160];
+    std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g\n", c, st.rho, st.u, st.p,
+                  st.e);
+    csv += line;
+  }
+  write_file_atomically(folder / "exact.csv", csv);
+}
+
+// The flow cases: no exact solution at the particles; their metrics and the density grid.
+void judge_flow(const FlowGeometry& g, const sv::Simulation<2>& sim,
+                const std::filesystem::path& folder, RunOutcome& outcome) {
+  const auto& p = sim.particles();
+  outcome.metrics = g.problem == "wedge" ? wedge_metrics(g, p, sim.n_real())
+                                         : windtunnel_metrics(g, p, sim.n_real());
+  // 100 cells per unit length, whatever the resolution, so successive runs compare cell by cell.
+  const auto nx = static_cast<std::size_t>(std::lround(100 * g.length));
+  const auto ny = static_cast<std::size_t>(std::lround(100 * g.height));
+  write_density_grid(folder / "density_grid.csv",
+                     density_grid(p, sim.n_real(), g.bodies, nx, ny, 0.0, g.length, 0.0, g.height));
+}
+
+template <int Dim>
+RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
+                  const RunOptions& options) {
+  PreparedCase<Dim> prepared = prepare_case<Dim>(library, request);  // throws on bad input
+  const CaseSettings& s = prepared.settings;
+  const bool flow = prepared.flow.has_value();
+  std::optional<ExactSolution> exact;
+  if (!flow) exact = exact_solution_of(prepared);
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+
+  RunOutcome outcome;
+  outcome.folder = options.out_root / run_folder_name(s.case_name, Dim, s.variant, s.resolution);
+  std::filesystem::create_directories(outcome.folder);
+  const auto& folder = outcome.folder;
+  const std::size_t n = prepared.initial.particles.size();
+  nlohmann::json& run = outcome.run;
+  run = {{"case", s.case_name},
+         {"problem", s.problem},
+         {"description", s.description},
+         {"dim", Dim},
+         {"variant", s.variant},
+         {"variant_description", s.variant_description},
+         {"resolution", s.resolution},
+         {"particles", n},
+         {"t_end", s.end_time},
+         {"git_commit", git_commit()},
+         {"build_flags", build_flags()},
+         {"machine", machine_description()},
+         {"threads", omp_get_max_threads()},
+         {"configuration_hash", prepared.parameters.hash()}};
+  nlohmann::json scheme = nlohmann::json::object();
+  for (const auto& [k, v] : sv::parameters(s.scheme)) scheme[k] = v;
+  scheme["integrator"] = std::string(sv::to_string(s.options.integrator));
+  run["scheme"] = scheme;
+  nlohmann::json parameters = nlohmann::json::object();
+  for (const auto& [k, v] : prepared.parameters.resolved()) parameters[k] = v;
+  run["parameters"] = parameters;
+
+  const auto start = std::chrono::steady_clock::now();
+  auto wall = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  std::vector<sv::XdmfEntry> series;
+  try {
+    sv::Simulation<Dim> sim(std::move(prepared.initial.particles), prepared.boundary, s.scheme,
+                            s.options);
+    double particle_steps = 0.0;
+    // Regularized SPH: the initial state onto the lattice, then the trigger after every step.
+    std::optional<sv::Regularizer<Dim>> regularizer;
+    sv::ConservationErrors<Dim> start_change;
+    if (prepared.regularization) {
+      // The flow cases: no lattice node inside a body (the inflow buffer lies outside the box,
+      // whose lattice the regularization fills).
+      sv::BodyPredicate<Dim> inside_body;
+      if constexpr (Dim == 2) {
+        if (prepared.flow) {
+          const auto& bodies = prepared.flow->bodies;
+          inside_body = [outlines = std::vector<sv::BodyOutline>(bodies.begin(), bodies.end())](
+                            const sv::Vec<2>& x) {
+            return sv::inside_any(std::span<const sv::BodyOutline>(outlines), x);
+          };
+        }
+      }
+      // Past the exit the stream is aimed at (the outflow face across the inflow's axis) the
+      // lattice reaches 3 coarse spacings beyond the deletion plane, so that mass flowing out can
+      // land beyond it and be removed at the next transfer. A lattice ending at the plane
+      // scatters it back in (the scatter spreads each particle over ~2 cells), and the flow
+      // piled up until the wedge's shock stood at 72 deg. The other exits (the wedge's top, a
+      // mostly tangential stream) keep the box: extended, the scatter bled the tangential
+      // stream's mass out through them (p2 8% low). Upper faces only: nodes are laid from
+      // box.lo, which must not move.
+      sv::WallSpec<Dim> domain = sim.boundary();
+      if (prepared.boundary.inflow) {
+        const auto& plan = *prepared.regularization;
+        const double coarse = plan.levels.h0 / plan.levels.eta;
+        for (const auto& o : prepared.boundary.outflows) {
+          if (o.side == 1 && o.axis == prepared.boundary.inflow->axis) {
+            domain.box.hi[o.axis] += 3.0 * coarse;
+          }
+        }
+      }
+      regularizer.emplace(*prepared.regularization, domain, inside_body);
+      start_change = regularizer->start(sim);
+    }
+    sv::ConservationLog<Dim> log(folder / "conservation.csv", sim.initial_totals());
+    log.record(0, 0.0, 0.0, sim.initial_totals());
+    auto write = [&](int index) {
+      const std::string name = snapshot_name(index);
+      sv::write_snapshot<Dim>(folder / (name + ".h5"), sim.particles(), sim.n_real(),
+                              metadata(prepared, sim, index + 1));
+      sv::write_xdmf_snapshot(folder / (name + ".xmf"), name + ".h5", sim.n_real(), Dim,
+                              sim.time());
+      series.push_back({name + ".h5", sim.n_real(), sim.time()});
+    };
+    if (options.snapshots) write(0);
+    ProgressLine progress(s.case_name + " " + std::to_string(Dim) + "D n=" + number(s.resolution),
+                          s.end_time, options.quiet);
+    for (int k = 1; k <= s.snapshots; ++k) {
+      const double t_out = k == s.snapshots ? s.end_time : s.end_time * k / s.snapshots;
+      while (sim.time() < t_out) {
+        const sv::StepReport r = sim.step(t_out);
+        if (regularizer) regularizer->after_step(sim);
+        log.record(r.step, r.time, r.dt, sim.totals());
+        particle_steps += double(sim.n_real());
+        progress.update(std::size_t(r.step), r.time, r.dt, sim.n_real());
+      }
+      if (options.snapshots || k == s.snapshots) write(k);
+      sim.sync_point();
+    }
+    progress.finish();
+    log.close();
+    sv::write_xdmf_series(folder / "snapshots.xmf", series, Dim);
+
+    if (flow) {
+      if constexpr (Dim == 2) judge_flow(*prepared.flow, sim, folder, outcome);
+    } else {
+      judge_exact(*exact, sim, s, folder, outcome, wall());
+    }
+
+    const auto worst = sim.worst_errors();
+    double worst_momentum = 0.0;
+    for (int k = 0; k < Dim; ++k) worst_momentum = std::max(worst_momentum, worst.momentum[k]);
+    run["conservation"] = {
+        {"initial", totals_json(sim.initial_totals())},
+        {"final", totals_json(sim.totals())},
+        {"worst_relative_error",
+         {{"mass", worst.mass}, {"momentum", worst_momentum}, {"energy", worst.energy}}}};
+    if (regularizer) {
+      const auto& g = regularizer->summary();
+      const auto drift = sim.remap_drift();
+      double worst_p = 0.0, sum_p = 0.0;
+      for (int k = 0; k < Dim; ++k) {
+        worst_p = std::max(worst_p, g.worst_drift.momentum[k]);
+        sum_p = std::max(sum_p, drift.momentum[k]);
+      }
+      run["regularization"] = {
+          {"count", g.count},
+          {"by_interval", g.by_interval},
+          {"by_displacement", g.by_displacement},
+          {"by_unity_error", g.by_unity_error},
+          {"worst_relative_drift",
+           {{"mass", g.worst_drift.mass}, {"momentum", worst_p}, {"energy", g.worst_drift.energy}}},
+          {"summed_relative_drift",
+           {{"mass", drift.mass}, {"momentum", sum_p}, {"energy", drift.energy}}},
+          {"nearest_node_fallbacks", g.nearest_node_fallbacks},
+          {"positive_kernel_fallbacks", g.positive_kernel_fallbacks},
+          {"start", std::string(sv::to_string(regularizer->plan().start))},
+          {"start_relative_change",
+           {{"mass", start_change.mass},
+            {"momentum", start_change.momentum.norm()},
+            {"energy", start_change.energy}}},
+          {"levels", regularizer->plan().levels.max_level},
+          {"finest_level_present", regularizer->grid().max_level()}};
+    }
+    run["steps"] = sim.state().step;
+    run["particle_steps"] = particle_steps;
+    run["final_particles"] = sim.n_real();
+    if (sim.boundaries().open()) {
+      const auto f = sim.net_flux();
+      run["open_boundaries"] = {{"joined", sim.particles_joined()},
+                                {"removed", sim.particles_removed()},
+                                {"net_mass_flux", f.mass},
+                                {"boundary_work", sim.state().boundary_work},
+                                {"corner_fix_energy", sim.corner_fix_energy()}};
+    }
+    run["neighbour_rebuilds"] = sim.neighbour_rebuilds();
+    run["mean_neighbours"] = sim.mean_neighbours();
+    run["status"] = "ok";
+    outcome.ok = true;
+  } catch (const std::runtime_error& e) {
+    // A failed run (invalid particle, time step collapse): reported, not a crash.
+    run["status"] = "failed";
+    run["error"] = e.what();
+    outcome.error = e.what();
+    outcome.ok = false;
+  }
+  run["wall_s"] = wall();
+  if (run.contains("particle_steps")) {
+    run["particle_steps_per_s"] = run["particle_steps"].get<double>() / run["wall_s"].get<double>();
+  }
+  if (outcome.ok) {
+    for (auto& r : outcome.errors) r.wall_s = run["wall_s"];
+    write_errors_files(folder, outcome.errors);
+    write_file_atomically(folder / "metrics.json", outcome.metrics.dump(1) + "\n");
+  }
+  write_file_atomically(folder / "run.json", run.dump(1) + "\n");
+  outcome.summary = summary_text(outcome, s, n);
+  return outcome;
+}
+
+}  // namespace
+
+std::string run_folder_name(const std::string& case_name, int dim, const std::string& variant,
+                            double resolution) {
+  return case_name + "-" + std::to_string(dim) + "d-" + variant + "-n" + number(resolution);
+}
+
+RunOutcome run_case(const CaseLibrary& library, const CaseRequest& request,
+                    const RunOptions& options) {
+  switch (resolve_dimension(library, request)) {
+    case 1:
+      return run_in<1>(library, request, options);
+    case 2:
+      return run_in<2>(library, request, options);
+    default:
+      return run_in<3>(library, request, options);
+  }
+}
+
+}  // namespace shockbench::verification

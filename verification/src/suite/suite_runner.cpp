@@ -1,0 +1,182 @@
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <shockbench/verification/run/atomic_file.hpp>
+#include <shockbench/verification/run/run_cache.hpp>
+#include <shockbench/verification/suite/process.hpp>
+#include <shockbench/verification/suite/suite_runner.hpp>
+
+namespace shockbench::verification {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string format_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+// Work of a run, for the time estimate: the plan's estimate, else resolution^(dim + 1).
+double run_cost(const PlannedRun& r) {
+  return r.cost > 0 ? r.cost : std::pow(r.request.resolution, r.request.dim + 1);
+}
+
+bool reusable(const fs::path& folder, const std::string& hash) {
+  std::ifstream in(folder / "run.json");
+  if (!in) return false;
+  try {
+    const auto run = nlohmann::json::parse(in);
+    return run.value("status", "") == "ok" && run.value("configuration_hash", "") == hash
+           && fs::exists(folder / "errors.json") && fs::exists(folder / "metrics.json");
+  } catch (const std::exception&) {
+    return false;  // a damaged file is run again
+  }
+}
+
+// The run.json of a run whose process died before writing its own.
+void write_crash_record(const fs::path& folder, const PlannedRun& r, int status) {
+  fs::create_directories(folder);
+  std::string why = status >= 128
+                        ? "the run process was killed by signal " + std::to_string(status - 128)
+                        : "the run process ended with status " + std::to_string(status)
+                              + " without writing its results";
+  nlohmann::json run = {{"case", r.request.case_name},
+                        {"dim", r.request.dim},
+                        {"variant", r.request.variant},
+                        {"resolution", r.request.resolution},
+                        {"status", "failed"},
+                        {"error", why},
+                        {"wall_s", 0.0},
+                        {"particles", 0},
+                        {"steps", 0}};
+  write_file_atomically(folder / "run.json", run.dump(1) + "\n");
+}
+
+RunOutcome execute(const PlannedRun& r, const SuiteRunOptions& o, int threads) {
+  const fs::path runs = o.out / "runs";
+  const fs::path partial = runs / ".partial" / r.folder;
+  const fs::path final_folder = runs / r.folder;
+  std::error_code ec;
+  fs::remove_all(partial, ec);
+  fs::create_directories(partial);
+  std::vector<std::string> argv = {o.program.string(),
+                                   "run",
+                                   r.request.case_name,
+                                   "--dim",
+                                   std::to_string(r.request.dim),
+                                   "--resolution",
+                                   format_number(r.request.resolution),
+                                   "--variant",
+                                   r.request.variant,
+                                   "--threads",
+                                   std::to_string(threads),
+                                   "--quiet",
+                                   "--out",
+                                   partial.string()};
+  for (const auto& s : r.request.overrides) argv.insert(argv.end(), {"--set", s});
+  if (o.case_dir) argv.insert(argv.end(), {"--cases", o.case_dir->string()});
+  if (!o.snapshots) argv.push_back("--no-snapshots");
+  ProcessOptions po;
+  po.environment = {{"OMP_NUM_THREADS", std::to_string(threads)}};
+  po.capture_stdout = true;  // the run's one-screen summary, kept beside its results
+  const ProcessResult result = run_process(argv, po);
+
+  const fs::path written = partial
+                           / run_folder_name(r.request.case_name, r.request.dim, r.request.variant,
+                                             r.request.resolution);
+  fs::remove_all(final_folder, ec);
+  if (fs::exists(written / "run.json")) {
+    write_file_atomically(written / "summary.txt", result.out);
+    fs::rename(written, final_folder);
+  } else {
+    write_crash_record(final_folder, r, result.status);
+  }
+  fs::remove_all(partial, ec);
+  RunOutcome outcome = read_run_folder(final_folder);
+  if (!outcome.ok && outcome.error.empty()) outcome.error = "failed";
+  return outcome;
+}
+
+}  // namespace
+
+std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& plan,
+                                  const SuiteRunOptions& options,
+                                  const std::function<void(const RunEvent&)>& on_event) {
+  const std::size_t n = plan.runs.size();
+  std::vector<RunOutcome> outcomes(n);
+  fs::create_directories(options.out / "runs");
+  const int cores = std::max(1u, std::thread::hardware_concurrency());
+  const int jobs = std::max(1, std::min<int>(options.jobs, int(std::max<std::size_t>(n, 1))));
+  const int threads = std::max(1, (options.threads > 0 ? options.threads : cores) / jobs);
+
+  double total_cost = 0.0;
+  for (const auto& r : plan.runs) total_cost += run_cost(r);
+  const auto start = std::chrono::steady_clock::now();
+  std::mutex mutex;
+  std::size_t done = 0;
+  double done_cost = 0.0, executed_cost = 0.0;
+  auto finish = [&](std::size_t i, bool reused) {
+    std::lock_guard lock(mutex);
+    ++done;
+    done_cost += run_cost(plan.runs[i]);
+    if (!reused) executed_cost += run_cost(plan.runs[i]);
+    RunEvent e;
+    e.index = i;
+    e.done = done;
+    e.total = n;
+    e.run = &plan.runs[i];
+    e.outcome = &outcomes[i];
+    e.reused = reused;
+    e.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (executed_cost > 0 && done < n)
+      e.eta_s = e.elapsed_s / executed_cost * (total_cost - done_cost);
+    if (done == n) e.eta_s = 0.0;
+    if (on_event) on_event(e);
+  };
+
+  // The longest runs first (by estimated cost): with several jobs the suite then ends soon after
+  // its longest run instead of waiting for one started last.
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return run_cost(plan.runs[a]) > run_cost(plan.runs[b]);
+  });
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t k = next++; k < n; k = next++) {
+      const std::size_t i = order[k];
+      const PlannedRun& r = plan.runs[i];
+      const fs::path folder = options.out / "runs" / r.folder;
+      bool reused = false;
+      try {
+        if (options.resume && reusable(folder, configuration_hash(library, r.request))) {
+          outcomes[i] = read_run_folder(folder);
+          reused = true;
+        } else {
+          outcomes[i] = execute(r, options, threads);
+        }
+      } catch (const std::exception& e) {  // an unreadable result: that run fails, not the suite
+        outcomes[i].ok = false;
+        outcomes[i].folder = folder;
+        outcomes[i].error = e.what();
+      }
+      finish(i, reused);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  std::error_code ec;
+  fs::remove(options.out / "runs" / ".partial", ec);
+  return outcomes;
+}
+
+}  // namespace shockbench::verification
