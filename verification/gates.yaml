@@ -1,8 +1,9 @@
 # Accuracy gates: physical bounds against the exact solutions, one ctest test each (label
-# accuracy). Each gives the value measured when it was set and the margin. Bounds follow the
-# physics where it speaks: discontinuous solutions converge at first order, so an order gate on
-# the L1 norm of Sod's density is >= 0.8.
-# Measured on the 2-core CI machine kind; each reason gives the value measured when it was set.
+# accuracy, or slow). Bounds follow the physics where it speaks: discontinuous solutions converge
+# at first order, so an order gate on the L1 norm of Sod's density is >= 0.8. Each gate says why
+# in `reason`, and gives the value it measured (`measured`, the gate's own quantity) and the
+# commit it was measured on (`commit`); a unit test checks that every measured value passes its
+# own bound. Keys: docs/extending.md.
 
 - id: sod-1d-density-L1-order
   case: sod
@@ -13,7 +14,9 @@
   norm: L1
   weighting: particle
   min: 0.8
-  reason: "first order for a discontinuous solution; measured 0.853 over 100-1600, margin 0.053"
+  reason: "first order for a discontinuous solution"
+  measured: 0.85282
+  commit: e77b706
 
 - id: sod-1d-density-L1-order-volume
   case: sod
@@ -24,7 +27,9 @@
   norm: L1
   weighting: volume
   min: 0.8
-  reason: "the same with m/rho weighting; measured 0.842, margin 0.042"
+  reason: "the same with m/rho weighting"
+  measured: 0.842152
+  commit: e77b706
 
 - id: sod-1d-pressure-L1-order
   case: sod
@@ -34,7 +39,9 @@
   field: p
   norm: L1
   min: 0.8
-  reason: "first order; measured 0.891, margin 0.091"
+  reason: "first order"
+  measured: 0.89057
+  commit: e77b706
 
 - id: sod-1d-velocity-L1-order
   case: sod
@@ -44,7 +51,9 @@
   field: u
   norm: L1
   min: 0.8
-  reason: "first order; measured 0.927, margin 0.13"
+  reason: "first order"
+  measured: 0.926642
+  commit: e77b706
 
 - id: sod-1d-density-L1-800
   case: sod
@@ -54,7 +63,9 @@
   field: rho
   norm: L1
   max: 5.0e-3
-  reason: "measured 4.01e-3 at 800 particles per unit length, margin 25%"
+  reason: "the 1D tube at 800 particles per unit length, with a quarter of the bound as margin"
+  measured: 0.00400959
+  commit: e77b706
 
 - id: sod-1d-momentum-balance
   case: sod
@@ -63,7 +74,9 @@
   quantity: conservation
   metric: momentum
   max: 1.0e-12
-  reason: "P - P0 - wall impulse is round-off; measured ~2e-16"
+  reason: "P - P0 - wall impulse is round-off"
+  measured: 1.78846e-16
+  commit: e77b706
 
 - id: sod-1d-energy
   case: sod
@@ -72,7 +85,9 @@
   quantity: conservation
   metric: energy
   max: 1.0e-3
-  reason: "global time steps: energy to the integrator's error; measured 4.3e-6"
+  reason: "global time steps: energy to the integrator's error"
+  measured: 4.28421e-06
+  commit: e77b706
 
 - id: sod-1d-mass
   case: sod
@@ -82,6 +97,8 @@
   metric: mass
   max: 0.0
   reason: "particle masses never change: mass is exact"
+  measured: 0
+  commit: e77b706
 
 - id: sod-1d-star-density-800
   case: sod
@@ -92,6 +109,8 @@
   absolute: true
   max: 0.01
   reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star density 0.4263; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+  measured: 0.00182479
+  commit: e77b706
 
 - id: sod-1d-star-pressure-800
   case: sod
@@ -102,6 +121,8 @@
   absolute: true
   max: 0.01
   reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star pressure 0.3031; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+  measured: 0.00263849
+  commit: e77b706
 
 - id: sod-1d-star-velocity-800
   case: sod
@@ -112,6 +133,8 @@
   absolute: true
   max: 0.01
   reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star velocity 0.9275; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+  measured: 0.00196668
+  commit: e77b706
 
 - id: sod-1d-shock-position-800
   case: sod
@@ -122,6 +145,8 @@
   absolute: true
   max: 0.015
   reason: "the right shock where the density falls through the mean of its sides, within 1.5% of the distance it has travelled; a shock 2% late fails"
+  measured: 0.0063101
+  commit: e77b706
 
 - id: sod-2d-density-L1-400
   case: sod
@@ -131,7 +156,9 @@
   field: rho
   norm: L1
   max: 6.5e-3
-  reason: "the finest 2D quick rung on the close-packed lattice; measured 5.26e-3, margin 24%"
+  reason: "the finest 2D quick rung on the close-packed lattice"
+  measured: 0.00526422
+  commit: e77b706
 
 - id: sod-2d-density-L1-order
   case: sod
@@ -142,7 +169,9 @@
   norm: L1
   weighting: particle
   min: 0.45
-  reason: "the cubic spline at eta = 1.2 on any 2D lattice keeps a self-similar error in the rarefaction (docs/method.md), so below first order; a lattice the kernel does not resolve under stretching (cubic, 0.38) fails; measured 0.575 over 100-800, margin 0.125"
+  reason: "the cubic spline at eta = 1.2 on any 2D lattice keeps a self-similar error in the rarefaction (docs/method.md), so below first order; a lattice the kernel does not resolve under stretching (the simple cubic one) fails"
+  measured: 0.574806
+  commit: e77b706
 
 - id: sod-2d-star-density-400
   case: sod
@@ -153,6 +182,8 @@
   absolute: true
   max: 0.01
   reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star density 0.4263; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+  measured: 0.00153516
+  commit: e77b706
 
 - id: sod-2d-star-pressure-400
   case: sod
@@ -163,6 +194,8 @@
   absolute: true
   max: 0.01
   reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star pressure 0.3031; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+  measured: 0.0025389
+  commit: e77b706
 
 - id: sod-2d-star-velocity-400
   case: sod
@@ -173,6 +206,8 @@
   absolute: true
   max: 0.01
   reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star velocity 0.9275; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+  measured: 0.000743943
+  commit: e77b706
 
 - id: sod-2d-shock-position-400
   case: sod
@@ -183,6 +218,8 @@
   absolute: true
   max: 0.015
   reason: "the right shock where the density falls through the mean of its sides, within 1.5% of the distance it has travelled; a shock 2% late fails"
+  measured: 0.00968155
+  commit: e77b706
 
 - id: sod-3d-density-L1-128
   case: sod
@@ -192,7 +229,9 @@
   field: rho
   norm: L1
   max: 1.3e-2
-  reason: "the finest 3D quick rung on the body-centred lattice; measured 1.04e-2, margin 25%"
+  reason: "the finest 3D quick rung on the body-centred lattice"
+  measured: 0.0104244
+  commit: e77b706
 
 - id: sod-3d-density-L1-order
   case: sod
@@ -203,7 +242,9 @@
   norm: L1
   weighting: particle
   min: 0.45
-  reason: "the cubic spline at eta = 1.2 on a 3D lattice keeps a self-similar error in the rarefaction (docs/method.md), so below first order; measured 0.516 over 64-256, margin 0.066"
+  reason: "the cubic spline at eta = 1.2 on a 3D lattice keeps a self-similar error in the rarefaction (docs/method.md), so below first order"
+  measured: 0.515519
+  commit: e77b706
 
 - id: sod-3d-star-density-128
   case: sod
@@ -214,6 +255,8 @@
   absolute: true
   max: 0.01
   reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star density 0.4263; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+  measured: 0.00189792
+  commit: e77b706
 
 - id: sod-3d-star-pressure-128
   case: sod
@@ -224,6 +267,8 @@
   absolute: true
   max: 0.01
   reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star pressure 0.3031; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+  measured: 0.00289763
+  commit: e77b706
 
 - id: sod-3d-star-velocity-128
   case: sod
@@ -234,6 +279,8 @@
   absolute: true
   max: 0.01
   reason: "the plateau between the rarefaction and the contact (its middle half) within 1% of the exact star velocity 0.9275; a self-similar wrong state (the cubic lattice's +19% in 3D) cannot pass"
+  measured: 0.00567156
+  commit: e77b706
 
 - id: sod-3d-shock-position-128
   case: sod
@@ -244,6 +291,8 @@
   absolute: true
   max: 0.015
   reason: "the right shock where the density falls through the mean of its sides, within 1.5% of the distance it has travelled; a shock 2% late fails"
+  measured: 0.00407306
+  commit: e77b706
 
 - id: sod-3d-quintic-density-L1-order
   case: sod
@@ -255,7 +304,9 @@
   norm: L1
   weighting: particle
   min: 0.8
-  reason: "first order for a discontinuous solution: the M6 kernel resolves the stretched lattice; measured 0.925 over 64-256, margin 0.125"
+  reason: "first order for a discontinuous solution: the M6 kernel resolves the stretched lattice"
+  measured: 0.924906
+  commit: e77b706
 
 - id: sod-3d-quintic-density-L1-128
   case: sod
@@ -266,7 +317,9 @@
   field: rho
   norm: L1
   max: 8.0e-3
-  reason: "Phantom's 3D Sod at the same resolution (quintic, close-packed, hfact 1.0) gives 7.36e-3; measured 7.65e-3, margin 4.5%"
+  reason: "Phantom's 3D Sod at the same resolution (quintic, close-packed, hfact 1.0) gives 7.36e-3"
+  measured: 0.00765161
+  commit: e77b706
 
 - id: sod-2d-quintic-no-conductivity-density-L1-order
   case: sod
@@ -278,7 +331,9 @@
   norm: L1
   weighting: particle
   min: 0.78
-  reason: "first order for a discontinuous solution, the variant that resolves the stretched lattice and leaves the rarefaction undiffused; measured 0.80, margin 0.02"
+  reason: "first order for a discontinuous solution, the variant that resolves the stretched lattice and leaves the rarefaction undiffused"
+  measured: 0.801822
+  commit: e77b706
 
 - id: sod-3d-quintic-no-conductivity-density-L1-order
   case: sod
@@ -290,7 +345,9 @@
   norm: L1
   weighting: particle
   min: 0.8
-  reason: "first order for a discontinuous solution; measured 0.98, margin 0.18"
+  reason: "first order for a discontinuous solution"
+  measured: 0.981615
+  commit: e77b706
 
 - id: sod-3d-quintic-no-conductivity-density-L1-128
   case: sod
@@ -301,7 +358,9 @@
   field: rho
   norm: L1
   max: 7.4e-3
-  reason: "at most Phantom's 7.36e-3 for its 3D Sod at the same resolution (quintic, close-packed, hfact 1.0, with conductivity); measured 5.79e-3, margin 22%"
+  reason: "at most Phantom's 7.36e-3 for its 3D Sod at the same resolution (quintic, close-packed, hfact 1.0, with conductivity)"
+  measured: 0.00578761
+  commit: e77b706
 
 - id: sod-3d-binned-density-L1-vs-1d
   case: sod
@@ -315,7 +374,9 @@
   ratio_dim: 1
   ratio_resolution: 64
   max: 2.0
-  reason: "beside sod-3d-density-L1-128: a 3D tube is as good as 1D at the same resolution to within 2x; measured 1.87e-2 / 2.95e-2 = 0.634"
+  reason: "beside sod-3d-density-L1-128: a 3D tube is as good as 1D at the same resolution to within 2x"
+  measured: 0.633702
+  commit: e77b706
 
 - id: sedov-2d-shock-radius-128
   case: sedov
@@ -325,7 +386,9 @@
   metric: shock_radius_error
   absolute: true
   max: 0.02
-  reason: "peak of the binned radial density within 2% of the exact radius; measured -1.52%, margin 0.48%"
+  reason: "peak of the binned radial density within 2% of the exact radius"
+  measured: 0.0151481
+  commit: e77b706
 
 - id: sedov-2d-momentum-128
   case: sedov
@@ -334,7 +397,9 @@
   quantity: conservation
   metric: momentum
   max: 1.0e-12
-  reason: "periodic box, pairwise-antisymmetric forces: round-off; measured 4.6e-18"
+  reason: "periodic box, pairwise-antisymmetric forces: round-off"
+  measured: 1.20392e-17
+  commit: e77b706
 
 - id: sedov-2d-energy-128
   case: sedov
@@ -343,7 +408,9 @@
   quantity: conservation
   metric: energy
   max: 1.0e-3
-  reason: "global time steps: the integrator's error; measured 2.87e-4, margin 3.5x"
+  reason: "global time steps: the integrator's error"
+  measured: 0.000286744
+  commit: e77b706
 
 - id: sedov-2d-mass-128
   case: sedov
@@ -353,6 +420,8 @@
   metric: mass
   max: 0.0
   reason: "particles keep their masses: exact"
+  measured: 0
+  commit: e77b706
 
 - id: sedov-3d-shock-radius-32
   case: sedov
@@ -362,7 +431,9 @@
   metric: shock_radius_error
   absolute: true
   max: 0.02
-  reason: "peak of the binned radial density within 2% of the exact radius; measured +0.32%, margin 1.7%"
+  reason: "peak of the binned radial density within 2% of the exact radius"
+  measured: 0.00309428
+  commit: e77b706
 
 - id: sedov-3d-energy-32
   case: sedov
@@ -371,7 +442,9 @@
   quantity: conservation
   metric: energy
   max: 1.0e-3
-  reason: "global time steps: the integrator's error; measured 4.62e-4, margin 2.2x"
+  reason: "global time steps: the integrator's error"
+  measured: 0.000461619
+  commit: e77b706
 
 - id: sedov-3d-momentum-32
   case: sedov
@@ -380,7 +453,9 @@
   quantity: conservation
   metric: momentum
   max: 1.0e-12
-  reason: "periodic box: round-off; measured 2.4e-18"
+  reason: "periodic box: round-off"
+  measured: 3.52966e-18
+  commit: e77b706
 
 - id: noh-2d-post-shock-density-100
   case: noh
@@ -390,7 +465,9 @@
   metric: post_shock_density_error
   absolute: true
   max: 0.05
-  reason: "mean density between 3h and the shock within 5% of 16 (Noh 1987); measured -3.97%, margin 1.0%"
+  reason: "mean density between 3h and the shock within 5% of 16 (Noh 1987)"
+  measured: 0.0397331
+  commit: e77b706
 
 - id: sedov-2d-binned-density-L1-128
   case: sedov
@@ -402,7 +479,9 @@
   profile: binned-r
   quantity: norm
   max: 0.115
-  reason: "the radially binned density against the exact blast at the finest 2D quick rung; measured 9.48e-2, margin 21%"
+  reason: "the radially binned density against the exact blast at the finest 2D quick rung"
+  measured: 0.0937341
+  commit: e77b706
 
 - id: sedov-2d-binned-density-L1-order-64-128
   case: sedov
@@ -414,7 +493,9 @@
   profile: binned-r
   quantity: order
   min: 0.9
-  reason: "the binned density converges at first order or better over the quick rungs; measured 1.21, margin 0.31"
+  reason: "the binned density converges at first order or better over the quick rungs"
+  measured: 1.23199
+  commit: e77b706
 
 - id: sedov-3d-binned-density-L1-32
   case: sedov
@@ -426,7 +507,9 @@
   profile: binned-r
   quantity: norm
   max: 0.45
-  reason: "the radially binned density against the exact blast at the 3D quick rung; measured 0.374, margin 20%"
+  reason: "the radially binned density against the exact blast at the 3D quick rung"
+  measured: 0.374471
+  commit: e77b706
 
 - id: sedov-3d-binned-density-L1-order-16-32
   case: sedov
@@ -438,7 +521,9 @@
   profile: binned-r
   quantity: order
   min: 0.35
-  reason: "at 16-32 particles per unit length the shell is a few h wide, so the rate is pre-asymptotic; measured 0.47, margin 0.12"
+  reason: "at 16-32 particles per unit length the shell is a few h wide, so the rate is pre-asymptotic"
+  measured: 0.473446
+  commit: e77b706
 
 - id: noh-2d-density-L1-100
   case: noh
@@ -449,7 +534,9 @@
   weighting: particle
   quantity: norm
   max: 1.05
-  reason: "density L1 outside the wall-heating core at the finest 2D quick rung; measured 0.889, margin 18%"
+  reason: "density L1 outside the wall-heating core at the finest 2D quick rung"
+  measured: 0.889268
+  commit: e77b706
 
 - id: noh-2d-density-L1-order-50-100
   case: noh
@@ -460,7 +547,9 @@
   weighting: particle
   quantity: order
   min: 0.8
-  reason: "first order for a discontinuous solution over the quick rungs; measured 1.02, margin 0.22"
+  reason: "first order for a discontinuous solution over the quick rungs"
+  measured: 1.00933
+  commit: e77b706
 
 - id: noh-3d-density-L1-25
   case: noh
@@ -471,7 +560,9 @@
   weighting: particle
   quantity: norm
   max: 25.0
-  reason: "at 25 particles per unit length the shocked sphere holds five particles across, far from the exact 64; a guard against getting worse; measured 22.2, margin 13%"
+  reason: "at 25 particles per unit length the shocked sphere holds five particles across, far from the exact 64; a guard against getting worse"
+  measured: 22.162
+  commit: e77b706
 
 - id: noh-3d-post-shock-density-25
   case: noh
@@ -481,7 +572,9 @@
   absolute: true
   quantity: metric
   max: 0.65
-  reason: "the same coarseness: the shocked sphere is unresolved (post-shock density 26.2 of 64); measured -59%, margin 6%"
+  reason: "the same coarseness: the shocked sphere is unresolved (post-shock density 26.2 of 64)"
+  measured: 0.590141
+  commit: e77b706
 
 - id: noh-2d-density-L1-order-50-200
   case: noh
@@ -493,7 +586,9 @@
   weighting: particle
   min: 0.8
   label: slow
-  reason: "first order over the whole 2D ladder; measured 1.00 (L1 1.81, 0.889, 0.451), margin 0.2"
+  reason: "first order over the whole 2D ladder"
+  measured: 1.00
+  commit: 8337b85
 
 - id: noh-3d-post-shock-density-50
   case: noh
@@ -504,7 +599,9 @@
   absolute: true
   max: 0.35
   label: slow
-  reason: "the finest 3D rung (1,000,000 particles, 849 s on two threads): the shocked sphere is ten particles across and still far below 64; measured -26.8% (-59% at 25), margin 8%"
+  reason: "the same coarseness: the shocked sphere is unresolved"
+  measured: 0.268
+  commit: 8337b85
 
 - id: sedov-2d-shock-radius-256
   case: sedov
@@ -514,7 +611,9 @@
   metric: shock_radius_error
   absolute: true
   max: 0.02
-  reason: "the finest 2D rung: within 2% of the exact radius; measured -0.58% (66049 particles), margin 1.4%"
+  reason: "the finest 2D rung: within 2% of the exact radius"
+  measured: 0.00584259
+  commit: e77b706
 
 - id: sedov-3d-shock-radius-64
   case: sedov
@@ -524,7 +623,9 @@
   metric: shock_radius_error
   absolute: true
   max: 0.02
-  reason: "the finest 3D rung: within 2% of the exact radius; measured -0.05% (274625 particles), margin 1.95%"
+  reason: "the finest 3D rung: within 2% of the exact radius"
+  measured: 0.000530245
+  commit: e77b706
 
 - id: sedov-2d-peak-density-256
   case: sedov
@@ -533,7 +634,9 @@
   quantity: metric
   metric: peak_density
   min: 4.0
-  reason: "the binned peak grows toward the exact 6 with resolution (3.17, 3.89, 4.33 at 64, 128, 256); measured 4.33, margin 0.33"
+  reason: "the binned peak grows toward the exact 6 with resolution; a guard below the finest 2D rung's value"
+  measured: 4.33398
+  commit: e77b706
 
 - id: sedov-3d-peak-density-64
   case: sedov
@@ -542,7 +645,9 @@
   quantity: metric
   metric: peak_density
   min: 2.6
-  reason: "the binned peak grows toward the exact 6 (1.42, 2.09, 2.89 at 16, 32, 64); measured 2.89, margin 0.29"
+  reason: "the binned peak grows toward the exact 6 with resolution; a guard below the finest 3D rung's value"
+  measured: 2.89458
+  commit: e77b706
 
 - id: sedov-2d-binned-density-L1-order
   case: sedov
@@ -554,7 +659,9 @@
   profile: binned-r
   quantity: order
   min: 0.45
-  reason: "below first order: the binned L1 stalls from 128 to 256 (0.0948, 0.0980) while the peak still grows, the shell's error dominating; a guard; measured 0.58, margin 0.13"
+  reason: "below first order: the binned L1 stalls over the finest rungs while the peak still grows, the shell's error dominating; a guard"
+  measured: 0.582071
+  commit: e77b706
 
 - id: sedov-3d-binned-density-L1-order
   case: sedov
@@ -566,7 +673,9 @@
   profile: binned-r
   quantity: order
   min: 0.5
-  reason: "pre-asymptotic at 16-64 particles per unit length (0.519, 0.374, 0.219); measured 0.62, margin 0.12"
+  reason: "pre-asymptotic at 16-64 particles per unit length"
+  measured: 0.624241
+  commit: e77b706
 
 - id: noh-3d-density-L1-order-25-50
   case: noh
@@ -578,7 +687,9 @@
   weighting: particle
   min: 0.4
   label: slow
-  reason: "the 3D ladder: the shocked sphere is 5 and 10 particles across (L1 22.2, 15.7); measured 0.50, margin 0.1"
+  reason: "the 3D ladder: the shocked sphere is 5 and 10 particles across"
+  measured: 0.50
+  commit: 40ec5b6
 
 - id: noh-2d-post-shock-density-200
   case: noh
@@ -589,7 +700,9 @@
   absolute: true
   max: 0.05
   label: slow
-  reason: "within 5% of 16 outside 3h; measured -1.92% (160000 particles, 1538 s on a loaded machine), margin 3.1%"
+  reason: "within 5% of 16 outside 3h"
+  measured: 0.0192
+  commit: 3e4976c
 
 # Regularized SPH (variant rsph: one level, M4' scatter every 5 steps). Measured 2026-12-14 on
 # the 2-core machine; the ladder costs ~4 s of one core.
@@ -602,7 +715,9 @@
   field: rho
   norm: L1
   max: 4.2e-3
-  reason: "measured 3.36e-3 at 800 (standard: 4.01e-3), margin 25%"
+  reason: "Regularized SPH on the 1D tube at 800 particles per unit length, held to the standard variant's bound"
+  measured: 0.00335591
+  commit: e77b706
 
 - id: sod-1d-rsph-density-L1-order
   case: sod
@@ -613,7 +728,9 @@
   field: rho
   norm: L1
   min: 0.3
-  reason: "NOT first order: measured 0.397 over 100-1600 (pair rates 0.73, 0.46, 0.22, 0.18; a floor near 3e-3 that N_reg 1-20 does not move); a guard against getting worse, margin 0.086"
+  reason: "Regularized SPH does NOT converge at first order on Sod: its L1 meets a floor that the regularization interval does not move (docs/design-notes.md); a guard against getting worse"
+  measured: 0.396666
+  commit: e77b706
 
 - id: sod-1d-rsph-momentum-balance
   case: sod
@@ -623,7 +740,9 @@
   quantity: conservation
   metric: momentum
   max: 1.0e-12
-  reason: "P - P0 - wall impulse of the integrator, the remaps booked apart; measured 1.8e-16"
+  reason: "P - P0 - wall impulse of the integrator, the remaps booked apart"
+  measured: 1.15625e-16
+  commit: e77b706
 
 - id: sod-1d-rsph-mass
   case: sod
@@ -633,7 +752,9 @@
   quantity: conservation
   metric: mass
   max: 1.0e-14
-  reason: "the integrator never changes masses and the scatter's own drift (2e-16) is booked apart; measured 0"
+  reason: "the integrator never changes masses and the scatter's own drift is booked apart"
+  measured: 0
+  commit: e77b706
 
 # The oblique wedge: M = 3, theta = 20 deg, beta_exact = 37.764 deg (NACA 1135 weak
 # branch, reference::ObliqueShock), p2/p1 = 3.771, rho2/rho1 = 2.418. Measured 2026-12-21, with
@@ -648,7 +769,9 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "|beta - beta_exact| <= 0.5 deg; measured 0.105 deg at 50, margin 0.39 deg"
+  reason: "|beta - beta_exact| <= 0.5 deg"
+  measured: 0.10522
+  commit: e77b706
 
 - id: wedge-2d-pressure-plateau-50
   case: wedge
@@ -658,7 +781,9 @@
   metric: p2_p1_error
   absolute: true
   max: 0.02
-  reason: "plateau p2/p1 within 2% of 3.771; measured -0.27% at 50, margin 1.7%"
+  reason: "plateau p2/p1 within 2% of 3.771"
+  measured: 0.00275541
+  commit: e77b706
 
 - id: wedge-2d-density-plateau-50
   case: wedge
@@ -668,7 +793,9 @@
   metric: rho2_rho1_error
   absolute: true
   max: 0.02
-  reason: "plateau rho2/rho1 within 2% of 2.418; measured -0.16% at 50, margin 1.8%"
+  reason: "plateau rho2/rho1 within 2% of 2.418"
+  measured: 0.00160072
+  commit: e77b706
 
 - id: wedge-2d-mass-balance-50
   case: wedge
@@ -677,7 +804,9 @@
   quantity: conservation
   metric: mass
   max: 1.0e-12
-  reason: "M - M0 = inflow - outflow (boundary_spec.hpp) to round-off; measured 1.0e-14"
+  reason: "M - M0 = inflow - outflow (boundary_spec.hpp) to round-off"
+  measured: 1.03355e-14
+  commit: e77b706
 
 - id: wedge-2d-energy-balance-50
   case: wedge
@@ -686,7 +815,9 @@
   quantity: conservation
   metric: energy
   max: 1.0e-3
-  reason: "E - E0 - W = inflow - outflow to the integrator's error; measured 7.5e-5, margin 13x"
+  reason: "E - E0 - W = inflow - outflow to the integrator's error"
+  measured: 7.5455e-05
+  commit: e77b706
 
 - id: wedge-2d-beta-100
   case: wedge
@@ -697,7 +828,9 @@
   absolute: true
   max: 0.5
   label: slow
-  reason: "the issue's gate at the middle resolution; measured 0.0857 deg at 100, margin 0.41 deg"
+  reason: "|beta - beta_exact| <= 0.5 deg at the middle resolution"
+  measured: 0.0857
+  commit: 89cca57
 
 - id: wedge-2d-pressure-plateau-100
   case: wedge
@@ -708,7 +841,9 @@
   absolute: true
   max: 0.02
   label: slow
-  reason: "plateau p2/p1 within 2%; measured -0.29% at 100, margin 1.7%"
+  reason: "plateau p2/p1 within 2%"
+  measured: 0.0029
+  commit: 89cca57
 
 - id: wedge-2d-density-plateau-100
   case: wedge
@@ -719,7 +854,9 @@
   absolute: true
   max: 0.02
   label: slow
-  reason: "plateau rho2/rho1 within 2%; measured -0.21% at 100, margin 1.8%"
+  reason: "plateau rho2/rho1 within 2%"
+  measured: 0.0021
+  commit: 89cca57
 
 - id: wedge-2d-beta-error-falls-50-100
   case: wedge
@@ -731,7 +868,9 @@
   absolute: true
   max: 1.0
   label: slow
-  reason: "the angle error decreases with resolution: |error| at 100 / at 50; measured 0.0857 / 0.105 = 0.81"
+  reason: "the angle error decreases with resolution: |error| at 100 / at 50"
+  measured: 0.81
+  commit: 89cca57
 
 - id: wedge-2d-beta-error-falls-100-200
   case: wedge
@@ -743,7 +882,9 @@
   absolute: true
   max: 1.0
   label: slow
-  reason: "|error| at 200 / at 100; measured 0.0764 / 0.0857 = 0.89 (1.08 with copies at the exits, whose seam piled the flow up at 200; 1.07 with removals waiting for a rebuild)"
+  reason: "the angle error keeps falling: |error| at 200 / at 100"
+  measured: 0.89
+  commit: 97713e9
 
 # Regularized SPH on the wedge: rsph at 50, its lattice reaching 3 coarse spacings past
 # the right exit (case_run.cpp). Measured 2026-12-20 with departures at the exits: beta -0.217 deg,
@@ -758,7 +899,9 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "|beta - beta_exact| <= 0.5 deg; measured -0.217 deg at 50, margin 0.28 deg"
+  reason: "|beta - beta_exact| <= 0.5 deg"
+  measured: 0.207979
+  commit: e77b706
 
 - id: wedge-2d-rsph-pressure-plateau-50
   case: wedge
@@ -769,7 +912,9 @@
   metric: p2_p1_error
   absolute: true
   max: 0.02
-  reason: "plateau p2/p1 within 2% of 3.771; measured -0.29% at 50, margin 1.7%"
+  reason: "plateau p2/p1 within 2% of 3.771"
+  measured: 0.00543608
+  commit: e77b706
 
 - id: wedge-2d-rsph-mass-balance-50
   case: wedge
@@ -779,7 +924,9 @@
   quantity: conservation
   metric: mass
   max: 1.0e-12
-  reason: "inflow - outflow, the remaps' own drift booked apart; measured 3.9e-15"
+  reason: "inflow - outflow, the remaps' own drift booked apart"
+  measured: 1.85198e-15
+  commit: e77b706
 
 # The wedge sweep: M = 3 at theta = 10, 15, 25, 30 deg and M = 2 at 10, 15, 20 deg, each at
 # resolution 50 (~15-40 s of one core). Exact beta from reference::ObliqueShock, weak branch:
@@ -795,7 +942,9 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "M = 3, theta = 10 deg, beta_exact = 27.383 deg; measured +0.008 deg at 50, margin 0.49 deg"
+  reason: "M = 3, theta = 10 deg, beta_exact = 27.383 deg"
+  measured: 0.00846825
+  commit: e77b706
 
 - id: wedge-2d-beta-50-m3-theta15
   case: wedge
@@ -806,7 +955,9 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "M = 3, theta = 15 deg, beta_exact = 32.24 deg; measured +0.024 deg at 50, margin 0.48 deg"
+  reason: "M = 3, theta = 15 deg, beta_exact = 32.24 deg"
+  measured: 0.0236638
+  commit: e77b706
 
 - id: wedge-2d-beta-50-m3-theta25
   case: wedge
@@ -817,7 +968,9 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "M = 3, theta = 25 deg, beta_exact = 44.136 deg; measured +0.160 deg at 50, margin 0.34 deg"
+  reason: "M = 3, theta = 25 deg, beta_exact = 44.136 deg"
+  measured: 0.160113
+  commit: e77b706
 
 - id: wedge-2d-beta-50-m2-theta10
   case: wedge
@@ -828,7 +981,9 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "M = 2, theta = 10 deg, beta_exact = 39.314 deg; measured -0.269 deg at 50, margin 0.23 deg"
+  reason: "M = 2, theta = 10 deg, beta_exact = 39.314 deg"
+  measured: 0.269155
+  commit: e77b706
 
 - id: wedge-2d-beta-50-m2-theta15
   case: wedge
@@ -839,7 +994,9 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "M = 2, theta = 15 deg, beta_exact = 45.344 deg; measured -0.005 deg at 50, margin 0.49 deg"
+  reason: "M = 2, theta = 15 deg, beta_exact = 45.344 deg"
+  measured: 0.00513666
+  commit: e77b706
 
 - id: wedge-2d-beta-50-m2-theta20
   case: wedge
@@ -850,7 +1007,9 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "M = 2, theta = 20 deg, beta_exact = 53.423 deg; measured +0.066 deg at 50, margin 0.43 deg"
+  reason: "M = 2, theta = 20 deg, beta_exact = 53.423 deg"
+  measured: 0.0660697
+  commit: e77b706
 
 - id: wedge-2d-detached-50-m2-theta25
   case: wedge
@@ -860,7 +1019,9 @@
   quantity: metric
   metric: theta_over_theta_max
   min: 1.0
-  reason: "past theta_max (22.97 deg) the harness must call the shock detached and report a stand-off instead of an angle; 25 / 22.97 = 1.088"
+  reason: "past theta_max (22.97 deg) the harness must call the shock detached and report a stand-off instead of an angle"
+  measured: 1.08821
+  commit: e77b706
 
 - id: wedge-2d-beta-50-m3-theta30
   case: wedge
@@ -871,7 +1032,9 @@
   metric: beta_error_deg
   absolute: true
   max: 0.5
-  reason: "beta_exact 52.014 deg through the subsonic top exit (normal Mach 0.70); measured +0.047 deg at 50, margin 0.45 deg (+4.68 deg with copies at the exits: their seam blocked it)"
+  reason: "beta_exact 52.014 deg through the subsonic top exit (normal Mach 0.70)"
+  measured: 0.0473537
+  commit: e77b706
 
 # The Mach 3 wind tunnel with a step: the pressure in the step's lower corner at t = 4
 # against the Rayleigh pitot ratio p02/p1 = 12.061 (NACA 1135 eq. 100, M = 3, gamma = 1.4).
@@ -887,7 +1050,9 @@
   absolute: true
   max: 0.05
   label: slow
-  reason: "corner pressure within 5% of the pitot value 12.06; measured 11.88 (-1.48%), margin 3.5%"
+  reason: "corner pressure within 5% of the pitot value 12.06"
+  measured: 0.0148
+  commit: 97713e9
 
 - id: windtunnel-step-2d-mass-balance-80
   case: windtunnel-step
@@ -897,7 +1062,9 @@
   metric: mass
   max: 1.0e-12
   label: slow
-  reason: "M - M0 = inflow - outflow to round-off; measured 1.8e-14"
+  reason: "M - M0 = inflow - outflow to round-off"
+  measured: 1.8e-14
+  commit: 97713e9
 
 # Regularization interval N_reg: rsph on Sod at 400 with N_reg = 1, 2, 5, 10, 20 (the
 # report plots L1 and the contact width against N_reg). Contact width x(10%) - x(90%) of the
@@ -912,7 +1079,9 @@
   quantity: metric
   metric: contact_width
   max: 0.0225
-  reason: "regularization keeps the contact at most half as wide as standard SPH's 0.0451; measured 0.0148 at N_reg = 1 (rho L1 4.50e-03), margin 0.0077"
+  reason: "regularization keeps the contact at most half as wide as standard SPH's 0.0451"
+  measured: 0.0147827
+  commit: e77b706
 
 - id: sod-1d-rsph-contact-width-400-nreg2
   case: sod
@@ -923,7 +1092,9 @@
   quantity: metric
   metric: contact_width
   max: 0.0225
-  reason: "regularization keeps the contact at most half as wide as standard SPH's 0.0451; measured 0.0134 at N_reg = 2 (rho L1 4.16e-03), margin 0.0091"
+  reason: "regularization keeps the contact at most half as wide as standard SPH's 0.0451"
+  measured: 0.0134553
+  commit: e77b706
 
 - id: sod-1d-rsph-contact-width-400-nreg5
   case: sod
@@ -934,7 +1105,9 @@
   quantity: metric
   metric: contact_width
   max: 0.0225
-  reason: "regularization keeps the contact at most half as wide as standard SPH's 0.0451; measured 0.0116 at N_reg = 5 (rho L1 4.06e-03), margin 0.0109"
+  reason: "regularization keeps the contact at most half as wide as standard SPH's 0.0451"
+  measured: 0.0116329
+  commit: e77b706
 
 - id: sod-1d-rsph-contact-width-400-nreg10
   case: sod
@@ -945,7 +1118,9 @@
   quantity: metric
   metric: contact_width
   max: 0.0225
-  reason: "regularization keeps the contact at most half as wide as standard SPH's 0.0451; measured 0.0071 at N_reg = 10 (rho L1 4.34e-03), margin 0.0154"
+  reason: "regularization keeps the contact at most half as wide as standard SPH's 0.0451"
+  measured: 0.00709587
+  commit: e77b706
 
 - id: sod-1d-rsph-contact-width-400-nreg20
   case: sod
@@ -956,4 +1131,6 @@
   quantity: metric
   metric: contact_width
   max: 0.0225
-  reason: "regularization keeps the contact at most half as wide as standard SPH's 0.0451; measured 0.0109 at N_reg = 20 (rho L1 5.25e-03), margin 0.0116"
+  reason: "regularization keeps the contact at most half as wide as standard SPH's 0.0451"
+  measured: 0.0109278
+  commit: e77b706

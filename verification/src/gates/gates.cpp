@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -13,6 +14,14 @@ namespace {
 
 const std::vector<std::string> kQuantities = {"norm",         "order",      "metric",
                                               "conservation", "norm_ratio", "metric_ratio"};
+
+// Every key a gate may have; any other is a misspelling and an error.
+constexpr std::array<const char*, 22> kGateKeys = {
+    "id",         "case",     "dim",      "variant",   "ladder",
+    "resolution", "quantity", "field",    "norm",      "weighting",
+    "profile",    "metric",   "absolute", "ratio_dim", "ratio_resolution",
+    "set",        "max",      "min",      "reason",    "measured",
+    "commit",     "label"};
 
 std::string describe_resolutions(const std::vector<double>& rs) {
   std::string out;
@@ -54,6 +63,15 @@ std::vector<Gate> parse_gates(const std::string& text, const std::string& source
     Gate g;
     const std::string where =
         source + ": gate " + (node["id"] ? node["id"].as<std::string>() : "?");
+    if (!node.IsMap()) throw ParameterError(where + ": must be a map of keys");
+    for (const auto& entry : node) {
+      const std::string key = entry.first.as<std::string>();
+      if (std::find(kGateKeys.begin(), kGateKeys.end(), key) == kGateKeys.end()) {
+        std::string allowed;
+        for (const char* k : kGateKeys) allowed += (allowed.empty() ? "" : ", ") + std::string(k);
+        throw ParameterError(where + ": key '" + key + "' is unknown (allowed: " + allowed + ")");
+      }
+    }
     auto need = [&](const char* key) {
       if (!node[key]) throw ParameterError(where + ": key '" + std::string(key) + "' is missing");
       return node[key];
@@ -82,6 +100,8 @@ std::vector<Gate> parse_gates(const std::string& text, const std::string& source
       if (node["max"]) g.bound = "max", g.threshold = node["max"].as<double>();
       if (node["min"]) g.bound = "min", g.threshold = node["min"].as<double>();
       g.reason = need("reason").as<std::string>();
+      if (node["measured"]) g.measured = node["measured"].as<double>();
+      if (node["commit"]) g.commit = node["commit"].as<std::string>();
       if (node["label"]) {
         const std::string label = node["label"].as<std::string>();
         if (label != "slow" && label != "accuracy") {

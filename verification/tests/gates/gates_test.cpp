@@ -152,12 +152,40 @@ TEST(Gates, ALabelPutsAGateInTheSlowSetAndAnUnknownLabelIsRefused) {
   }
 }
 
-TEST(Gates, EveryEmbeddedGateHasAReasonAndABound) {
+TEST(Gates, AMisspeltKeyIsRefusedWithTheKeysAllowed) {
+  const std::string base =
+      "- id: g5\n  case: sod\n  dim: 1\n  resolution: 1\n  quantity: norm\n"
+      "  max: 1\n  reason: r\n";
+  try {
+    parse_gates(base + "  mni: 0.5\n", "gates.yaml");
+    ADD_FAILURE() << "a misspelt key was accepted";
+  } catch (const ParameterError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("gates.yaml: gate g5: key 'mni' is unknown"), std::string::npos) << what;
+    EXPECT_NE(what.find("min"), std::string::npos) << what;
+  }
+  const Gate g = parse_gates(base + "  measured: 0.25\n  commit: abc1234\n", "gates.yaml").front();
+  ASSERT_TRUE(g.measured.has_value());
+  EXPECT_EQ(*g.measured, 0.25);
+  EXPECT_EQ(g.commit, "abc1234");
+}
+
+// A reason says why; the evidence is the measured value and its commit. A measured value outside
+// its own bound means the gate was set on a run it would fail, or the bound was edited since.
+TEST(Gates, EveryEmbeddedGateHasAReasonABoundAndAMeasuredValueInsideIt) {
   const auto gates = embedded_gates();
   EXPECT_FALSE(gates.empty());
   for (const auto& g : gates) {
     EXPECT_FALSE(g.reason.empty()) << g.id;
+    EXPECT_EQ(g.reason.find("measured"), std::string::npos) << g.id << ": " << g.reason;
     EXPECT_TRUE(g.bound == "max" || g.bound == "min") << g.id;
+    ASSERT_TRUE(g.measured.has_value()) << g.id << " has no measured value";
+    EXPECT_FALSE(g.commit.empty()) << g.id << " has no commit";
+    if (g.bound == "max") {
+      EXPECT_LE(*g.measured, g.threshold) << g.id;
+    } else {
+      EXPECT_GE(*g.measured, g.threshold) << g.id;
+    }
   }
 }
 

@@ -36,6 +36,9 @@ TEST_P(AccuracyGate, HoldsAgainstTheExactSolution) {
   RunCache cache("gate-runs", CaseLibrary::embedded());
   const GateResult result = evaluate_gate(gate, [&](const CaseRequest& r) { return cache.get(r); });
   std::cout << result.message << "\n  reason: " << gate.reason << "\n";
+  if (gate.measured) {
+    std::cout << "  measured when set: " << *gate.measured << " (commit " << gate.commit << ")\n";
+  }
   EXPECT_TRUE(result.pass) << result.message << "\n  reason: " << gate.reason;
 }
 

@@ -17,6 +17,7 @@
 // the margin).
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,10 @@ struct Gate {
   std::string bound;  // "max" or "min"
   double threshold = 0.0;
   std::string reason;
+  // The gate's quantity when it was set, and the commit it was measured on: the evidence behind
+  // the bound, kept apart from the reason so that the reason stays a sentence.
+  std::optional<double> measured;
+  std::string commit;
   std::vector<std::string> overrides;  // --set assignments for its runs
   // `label: slow`: the gate's runs take minutes, so its ctest test carries the slow label
   // (not run by CI) instead of accuracy.
