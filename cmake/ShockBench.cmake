@@ -37,6 +37,9 @@ endfunction()
 #   tests/*_regression.cpp -> regression, tests/*_slow.cpp -> slow.
 # Each GoogleTest case becomes its own ctest test carrying the label.
 function(shockbench_tests prefix dir)
+  if(NOT SHOCKBENCH_BUILD_TESTS)
+    return()
+  endif()
   set(libs ${ARGN})
   foreach(kind IN ITEMS test:unit accuracy:accuracy regression:regression slow:slow)
     string(REPLACE ":" ";" pair ${kind})

@@ -1,0 +1,3 @@
+Case:
+  problem: sedov
+  dims: [4]

@@ -1,0 +1,2 @@
+id: x
+case: sod
