@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <shockbench/verification/config/number_text.hpp>
 #include <shockbench/verification/config/parameter_set.hpp>
 #include <shockbench/verification/config/text_hash.hpp>
 #include <shockbench/verification/config/text_input.hpp>
@@ -27,12 +28,6 @@ std::string bracketed(const std::vector<std::string>& xs) {
   out += join(xs);
   out += "]";
   return out;
-}
-
-std::string format_number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
 }
 
 }  // namespace
@@ -177,7 +172,7 @@ double ParameterSet::number(const std::string& section, const std::string& key, 
   const Entry* e = find(section, key);
   if (!e) {
     if (!fallback) fail(nullptr, section, key, "is missing (allowed: " + range.describe() + ")");
-    set(section, key, format_number(*fallback), "default");
+    set(section, key, exact_text(*fallback), "default");
     return *fallback;
   }
   double v = 0.0;
@@ -200,7 +195,7 @@ long long ParameterSet::integer(const std::string& section, const std::string& k
   const double v = number(section, key, range,
                           fallback ? std::optional<double>(double(*fallback)) : std::nullopt);
   if (v != std::floor(v) || std::abs(v) > 9.0e15) {
-    fail(e, section, key, "= " + (e ? e->value : format_number(v)) + " must be a whole number");
+    fail(e, section, key, "= " + (e ? e->value : exact_text(v)) + " must be a whole number");
   }
   return static_cast<long long>(v);
 }
@@ -256,7 +251,7 @@ std::vector<double> ParameterSet::numbers(const std::string& section, const std:
     if (!fallback)
       fail(nullptr, section, key, "is missing (a list of numbers " + range.describe() + ")");
     std::vector<std::string> items;
-    for (double v : *fallback) items.push_back(format_number(v));
+    for (double v : *fallback) items.push_back(exact_text(v));
     set(section, key, bracketed(items), "default");
     return *fallback;
   }

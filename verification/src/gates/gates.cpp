@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <shockbench/verification/config/embedded_files.hpp>
+#include <shockbench/verification/config/number_text.hpp>
 #include <shockbench/verification/gates/gates.hpp>
 #include <shockbench/verification/norms/convergence_fit.hpp>
 
@@ -26,10 +27,8 @@ constexpr std::array<const char*, 22> kGateKeys = {
 std::string describe_resolutions(const std::vector<double>& rs) {
   std::string out;
   for (double r : rs) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%g", r);
     if (!out.empty()) out += ',';
-    out += b;
+    out += short_text(r);
   }
   return out;
 }

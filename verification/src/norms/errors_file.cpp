@@ -2,17 +2,12 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <shockbench/verification/config/number_text.hpp>
 #include <shockbench/verification/norms/errors_file.hpp>
 #include <shockbench/verification/run/atomic_file.hpp>
 
 namespace shockbench::verification {
 namespace {
-
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
 
 // RFC 4180: a field with a comma, quote or line break is quoted, its quotes doubled (masks read
 // "x in [-0.4, 0.4]").
@@ -34,10 +29,11 @@ std::string errors_csv(const std::vector<ErrorRow>& rows) {
       "wall_s\n";
   for (const auto& r : rows) {
     out += csv_field(r.case_name) + "," + csv_field(r.variant) + "," + std::to_string(r.dim) + ","
-           + number(r.resolution) + "," + csv_field(r.field) + "," + csv_field(r.weighting) + ","
-           + csv_field(r.profile) + "," + csv_field(r.mask) + "," + std::to_string(r.n) + ","
-           + number(r.h_mean) + "," + number(r.L1) + "," + number(r.L2) + "," + number(r.Linf) + ","
-           + number(r.time) + "," + std::to_string(r.steps) + "," + number(r.wall_s) + "\n";
+           + exact_text(r.resolution) + "," + csv_field(r.field) + "," + csv_field(r.weighting)
+           + "," + csv_field(r.profile) + "," + csv_field(r.mask) + "," + std::to_string(r.n) + ","
+           + exact_text(r.h_mean) + "," + exact_text(r.L1) + "," + exact_text(r.L2) + ","
+           + exact_text(r.Linf) + "," + exact_text(r.time) + "," + std::to_string(r.steps) + ","
+           + exact_text(r.wall_s) + "\n";
   }
   return out;
 }

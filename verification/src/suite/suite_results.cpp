@@ -5,24 +5,19 @@
 #include <stdexcept>
 
 #include <shockbench/verification/config/build_info.hpp>
+#include <shockbench/verification/config/number_text.hpp>
 #include <shockbench/verification/suite/suite_results.hpp>
 #include <shockbench/verification/suite/variant_comparison.hpp>
 
 namespace shockbench::verification {
 namespace {
 
-std::string fmt(const char* format, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, format, v);
-  return b;
-}
-
 std::string resolutions_text(const std::vector<double>& rs) {
-  if (rs.size() > 2) return fmt("%g", rs.front()) + "-" + fmt("%g", rs.back());
+  if (rs.size() > 2) return formatted("%g", rs.front()) + "-" + formatted("%g", rs.back());
   std::string out;
   for (double r : rs) {
     if (!out.empty()) out += ',';
-    out += fmt("%g", r);
+    out += formatted("%g", r);
   }
   return out;
 }
@@ -258,9 +253,10 @@ std::string gate_table(const std::vector<SuiteGate>& gates, const SuitePlan& pla
   for (const SuiteGate* sg : rows) {
     const Gate& g = sg->gate;
     passed += sg->result.pass ? 1 : 0;
-    const std::string value = sg->error.empty() ? fmt("%.4g", sg->result.value) : "not judged";
+    const std::string value =
+        sg->error.empty() ? formatted("%.4g", sg->result.value) : "not judged";
     const std::string bound =
-        std::string(g.bound == "max" ? "<= " : ">= ") + fmt("%.4g", g.threshold);
+        std::string(g.bound == "max" ? "<= " : ">= ") + formatted("%.4g", g.threshold);
     const bool uses_norm =
         g.quantity == "norm" || g.quantity == "order" || g.quantity == "norm_ratio";
     std::snprintf(line, sizeof line, "%-6s %-*s %-15s %-3d %-15s %-10s %-26s %-9s %-9s %11s %12s\n",

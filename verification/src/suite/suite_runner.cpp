@@ -7,6 +7,7 @@
 #include <sstream>
 #include <thread>
 
+#include <shockbench/verification/config/number_text.hpp>
 #include <shockbench/verification/run/atomic_file.hpp>
 #include <shockbench/verification/run/run_cache.hpp>
 #include <shockbench/verification/suite/process.hpp>
@@ -16,12 +17,6 @@ namespace shockbench::verification {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string format_number(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
 
 // Work of a run, for the time estimate: the plan's estimate, else resolution^(dim + 1).
 double run_cost(const PlannedRun& r) {
@@ -72,7 +67,7 @@ RunOutcome execute(const PlannedRun& r, const SuiteRunOptions& o, int threads) {
                                    "--dim",
                                    std::to_string(r.request.dim),
                                    "--resolution",
-                                   format_number(r.request.resolution),
+                                   exact_text(r.request.resolution),
                                    "--variant",
                                    r.request.variant,
                                    "--threads",
