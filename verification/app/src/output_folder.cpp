@@ -20,6 +20,10 @@ void require_writable_folder(const fs::path& folder, const std::string& option) 
     if (at == at.parent_path()) break;
     at = at.parent_path();
   }
+  if (!fs::is_directory(at, ec) && at == fs::absolute(folder, ec)) {
+    throw verification::ParameterError(option + ": " + folder.string()
+                                       + " is a file, not a folder");
+  }
   if (!fs::is_directory(at, ec)) {
     throw verification::ParameterError(option + ": " + folder.string() + " lies below "
                                        + at.string() + ", which is not a folder");

@@ -96,6 +96,8 @@ int run_record(const RecordOptions& o) {
   if (o.repetitions < 1) throw std::invalid_argument("--repetitions: must be >= 1");
   if (o.threads < 1) throw std::invalid_argument("--threads: must be >= 1");
   if (o.min_time && !(*o.min_time > 0)) throw std::invalid_argument("--min-time: must be > 0");
+  // Before the suites run for minutes: a history that cannot take the record is bad input.
+  require_writable_folder(o.history, "--history");
   const fs::path bin = o.bin.empty() ? executable_dir() : fs::path(o.bin);
   std::error_code ec;
   if (!fs::is_directory(bin, ec))

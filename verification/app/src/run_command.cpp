@@ -12,6 +12,23 @@
 #include <shockbench/verification/run/case_run.hpp>
 
 namespace shockbench::app {
+namespace {
+
+// A run reads one resolution, but a bad rung in the case's ladders is a mistake in the file all
+// the same: refused here, not first by a suite hours later.
+void check_ladders(const verification::CaseLibrary& library,
+                   const verification::CaseRequest& request) {
+  const int dim = verification::resolve_dimension(library, request);
+  const verification::ParameterSet p = library.case_parameters(request.case_name);
+  for (const std::string kind : {"ladder", "quick"}) {
+    const std::string key = kind + "_" + std::to_string(dim) + "d";
+    if (p.has("Resolution", key)) {
+      (void)verification::resolution_ladder(library, request.case_name, dim, kind);
+    }
+  }
+}
+
+}  // namespace
 
 namespace sv = shockbench::verification;
 
@@ -74,6 +91,7 @@ void add_run_command(CLI::App& app) {
       }
       require_writable_folder(o->out, "--out");
       sv::CaseRequest request{o->case_name, o->dim, o->resolution, o->variant, o->set};
+      check_ladders(library, request);
       sv::RunOptions options;
       options.out_root = o->out;
       options.quiet = o->quiet;

@@ -37,12 +37,20 @@ struct SuiteOptions {
   std::string golden;
 };
 
-std::vector<std::string> split_list(const std::string& text) {
+// A comma list of names; an empty item ("a,,b", a trailing comma) is a typing mistake, refused
+// rather than silently dropped.
+std::vector<std::string> split_list(const std::string& text, const std::string& option) {
   std::vector<std::string> out;
   std::stringstream s(text);
   std::string item;
   while (std::getline(s, item, ',')) {
-    if (!item.empty()) out.push_back(item);
+    if (item.empty()) {
+      throw sv::ParameterError(option + ": '" + text + "' has an empty item (a comma list: a,b,c)");
+    }
+    out.push_back(item);
+  }
+  if (!text.empty() && text.back() == ',') {
+    throw sv::ParameterError(option + ": '" + text + "' ends with a comma (a comma list: a,b,c)");
   }
   return out;
 }
@@ -147,10 +155,10 @@ int run_suite_command(const SuiteOptions& o, bool compare) {
         library = sv::CaseLibrary::from_directory(o.cases);
         case_dir = fs::absolute(o.cases);
       } else {
-        selection.cases = split_list(o.cases);
+        selection.cases = split_list(o.cases, "--cases");
       }
     }
-    selection.variants = split_list(o.variants);
+    selection.variants = split_list(o.variants, "--variants");
     if (compare && selection.variants.size() < 2) {
       throw sv::ParameterError(
           "--variants: compare needs at least two variants, e.g. "

@@ -27,8 +27,10 @@ inline std::string read_whole(const std::filesystem::path& p) {
 }
 
 // `arguments` is pasted into a shell command line after the program path; `input` (if not empty)
-// is fed to standard input.
-inline ProgramResult run_shockbench(const std::string& arguments, const std::string& input = {}) {
+// is fed to standard input. With `timeout_seconds`, a program still running then is killed (status
+// 124), so an input that was meant to be refused but starts real work cannot stall the tests.
+inline ProgramResult run_shockbench(const std::string& arguments, const std::string& input = {},
+                                    int timeout_seconds = 0) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("shockbench_cli_" + std::to_string(::getpid()));
   fs::create_directories(dir);
@@ -37,8 +39,10 @@ inline ProgramResult run_shockbench(const std::string& arguments, const std::str
     std::ofstream f(in, std::ios::binary);
     f << input;
   }
-  const std::string command = std::string(SHOCKBENCH_EXE) + " " + arguments + " <" + in.string()
-                              + " >" + out.string() + " 2>" + err.string();
+  const std::string limit =
+      timeout_seconds > 0 ? "timeout -k 5 " + std::to_string(timeout_seconds) + " " : "";
+  const std::string command = limit + std::string(SHOCKBENCH_EXE) + " " + arguments + " <"
+                              + in.string() + " >" + out.string() + " 2>" + err.string();
   const int raw = std::system(command.c_str());
   ProgramResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
