@@ -220,7 +220,9 @@ nlohmann::json results_json(const SuiteHeader& header, const SuitePlan& plan,
                   {"pass", sg.result.pass},
                   {"message", sg.result.message},
                   {"error", sg.error},
-                  {"reason", g.reason}});
+                  {"reason", g.reason},
+                  {"measured", g.measured ? nlohmann::json(*g.measured) : nlohmann::json(nullptr)},
+                  {"measured_commit", g.commit}});
   }
   j["gates"] = gs;
   std::size_t runs_ok = 0;
