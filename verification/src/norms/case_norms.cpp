@@ -1,10 +1,7 @@
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include <shockbench/verification/norms/case_norms.hpp>
-#include <shockbench/verification/norms/contact_width.hpp>
-#include <shockbench/verification/norms/star_state.hpp>
 
 namespace shockbench::verification {
 
@@ -147,79 +144,6 @@ std::vector<ErrorRow> compute_error_rows(const SampledExact& s, int dim,
     }
   }
   return rows;
-}
-
-nlohmann::json case_metrics(const std::string& problem, const SampledExact& s,
-                            const ExactSolution& exact, double t, const MetricsSpec& metrics) {
-  nlohmann::json m = nlohmann::json::object();
-  const std::size_t n = s.coordinate.size();
-  if (problem == "sedov") {
-    const double r_exact = exact.jump_positions(t).back();
-    // The peak is sought out to 1.2 times the exact radius even past the norms' window, so a
-    // blast that has outrun the window is still found (the window bounds the norms only).
-    const double r_max = std::min(std::max(metrics.window_hi, 1.2 * r_exact),
-                                  *std::max_element(s.coordinate.begin(), s.coordinate.end()));
-    const BinnedProfile b = bin_profile(s.coordinate, s.sph_rho, 0.0, r_max, metrics.bins);
-    std::size_t peak = 0;
-    for (std::size_t k = 1; k < b.mean.size(); ++k) {
-      if (b.count[k] > 0 && b.mean[k] > b.mean[peak]) peak = k;
-    }
-    double r_peak = b.centre[peak];
-    if (peak > 0 && peak + 1 < b.mean.size() && b.count[peak - 1] && b.count[peak + 1]) {
-      // Vertex of the parabola through the peak bin and its neighbours.
-      const double ym = b.mean[peak - 1], y0 = b.mean[peak], yp = b.mean[peak + 1];
-      const double denom = ym - 2 * y0 + yp;
-      if (denom < 0) r_peak += 0.5 * (ym - yp) / denom * (b.centre[1] - b.centre[0]);
-    }
-    m["shock_radius"] = r_peak;
-    m["shock_radius_exact"] = r_exact;
-    m["shock_radius_error"] = (r_peak - r_exact) / r_exact;
-    m["peak_density"] = b.mean[peak];
-    m["peak_density_exact"] = exact.at(r_exact, t).rho;
-    m["bins"] = metrics.bins;
-  } else if (problem == "noh") {
-    const double r_shock = exact.jump_positions(t).back();
-    const double h = std::accumulate(s.h.begin(), s.h.end(), 0.0) / double(n);
-    double sum = 0.0;
-    std::size_t count = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (s.coordinate[i] > 3 * h && s.coordinate[i] < r_shock - 3 * h) {
-        sum += s.sph_rho[i];
-        ++count;
-      }
-    }
-    const double exact_rho = exact.at(0.5 * r_shock, t).rho;
-    m["post_shock_density"] = count ? sum / double(count) : 0.0;
-    m["post_shock_density_exact"] = exact_rho;
-    m["post_shock_density_error"] = count ? (sum / double(count) - exact_rho) / exact_rho : 1.0;
-    m["post_shock_window"] = {3 * h, r_shock - 3 * h};
-    m["post_shock_particles"] = count;
-    m["shock_radius_exact"] = r_shock;
-  } else if (problem == "sod") {
-    m["jump_positions_exact"] = exact.jump_positions(t);
-    if (metrics.profile == ProfileCoordinate::x) {
-      const ContactWidth c = contact_width(s.coordinate, s.sph_rho, s.h, exact.jumps(t));
-      m["contact_width"] = c.width;  // x(10%) - x(90%) of the density jump
-      m["contact_width_h"] = c.mean_h > 0 ? c.width / c.mean_h : 0.0;  // in smoothing lengths
-      m["contact_centre_offset"] = c.centre - c.x_exact;
-      const StarState star =
-          star_state(s.coordinate, s.sph_rho, s.sph_p, s.sph_u, s.h, exact.jumps(t), t);
-      m["star_density"] = star.rho;
-      m["star_density_error"] = (star.rho - star.rho_exact) / star.rho_exact;
-      m["star_pressure"] = star.p;
-      m["star_pressure_error"] = (star.p - star.p_exact) / star.p_exact;
-      m["star_velocity"] = star.u;
-      m["star_velocity_error"] =
-          star.u_exact != 0.0 ? (star.u - star.u_exact) / star.u_exact : star.u - star.u_exact;
-      m["star_window"] = {star.window_lo, star.window_hi};
-      m["star_particles"] = star.particles;
-      m["shock_position"] = star.shock;
-      m["shock_position_exact"] = star.shock_exact;
-      // Relative to the distance the shock has travelled: 0.02 is a shock 2% late or early.
-      m["shock_position_error"] = (star.shock - star.shock_exact) / star.shock_travel;
-    }
-  }
-  return m;
 }
 
 template SampledExact sample_exact<1>(const solver::ParticleSet<1>&, std::size_t,

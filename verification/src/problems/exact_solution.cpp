@@ -2,24 +2,9 @@
 
 namespace shockbench::verification {
 
-std::string ExactSolution::name() const {
-  switch (solution_.index()) {
-    case 0:
-      return "riemann";
-    case 1:
-      return "sedov";
-    default:
-      return "noh";
-  }
-}
-
-reference::FlowState ExactSolution::at(double c, double t) const {
-  return std::visit([&](const auto& s) { return s.state(c, t); }, solution_);
-}
-
 std::vector<reference::Jump> ExactSolution::jumps(double t) const {
   if (t <= 0) return {};
-  return std::visit([&](const auto& s) { return s.jumps(t); }, solution_);
+  return solution_->jumps(t);
 }
 
 std::vector<double> ExactSolution::jump_positions(double t) const {

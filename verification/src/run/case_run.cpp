@@ -1,7 +1,10 @@
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <span>
+#include <vector>
 
 #include <omp.h>
 
@@ -11,7 +14,6 @@
 #include <shockbench/solver/stepping/conservation_log.hpp>
 #include <shockbench/verification/config/build_info.hpp>
 #include <shockbench/verification/norms/case_norms.hpp>
-#include <shockbench/verification/norms/flow_metrics.hpp>
 #include <shockbench/verification/run/atomic_file.hpp>
 #include <shockbench/verification/run/case_run.hpp>
 #include <shockbench/verification/run/progress.hpp>
@@ -112,25 +114,9 @@ std::string summary_text(const RunOutcome& o, const CaseSettings& s, std::size_t
   return out;
 }
 
-template <int Dim>
-void judge_exact(const ExactSolution& exact, const sv::Simulation<Dim>& sim, const CaseSettings& s,
-                 const std::filesystem::path& folder, RunOutcome& outcome, double wall_s) {
-  const double t = sim.time();
-  const SampledExact sampled =
-      sample_exact(sim.particles(), sim.n_real(), exact, t, s.metrics.profile);
-  ErrorRow base;
-  base.case_name = s.case_name;
-  base.variant = s.variant;
-  base.dim = Dim;
-  base.resolution = s.resolution;
-  base.time = t;
-  base.steps = std::size_t(sim.state().step);
-  base.wall_s = wall_s;
-  const auto jumps = exact.jump_positions(t);
-  outcome.errors = compute_error_rows(sampled, Dim, jumps, s.metrics, base);
-  outcome.metrics = case_metrics(s.problem, sampled, exact, t, s.metrics);
-
-  // The exact solution at the particles, with its jumps, in the last snapshot.
+// The exact solution at the particles, with its jumps, in the last snapshot.
+void write_reference(const SampledExact& sampled, const ExactSolution& exact, double t,
+                     const std::filesystem::path& snapshot) {
   std::vector<sv::ReferenceColumn> columns = {{"coordinate", sampled.coordinate},
                                               {"rho", sampled.rho},
                                               {"u", sampled.u},
@@ -144,10 +130,12 @@ void judge_exact(const ExactSolution& exact, const sv::Simulation<Dim>& sim, con
                            {j.left.rho, j.left.u, j.left.p, j.left.e},
                            {j.right.rho, j.right.u, j.right.p, j.right.e}});
   }
-  sv::write_reference(folder / (snapshot_name(s.snapshots) + ".h5"), columns, table);
+  sv::write_reference(snapshot, columns, table);
+}
 
-  // The exact profile on a fine grid, for plots.
-  const bool radial = s.metrics.profile == ProfileCoordinate::r;
+// The exact profile on a fine grid over the particles' coordinates, for plots.
+void write_exact_profile(const SampledExact& sampled, const ExactSolution& exact, double t,
+                         bool radial, const std::filesystem::path& file) {
   const auto [lo_it, hi_it] =
       std::minmax_element(sampled.coordinate.begin(), sampled.coordinate.end());
   const double lo = radial ? 0.0 : *lo_it, hi = *hi_it;
@@ -160,52 +148,65 @@ void judge_exact(const ExactSolution& exact, const sv::Simulation<Dim>& sim, con
                   st.e);
     csv += line;
   }
-  write_file_atomically(folder / "exact.csv", csv);
+  write_file_atomically(file, csv);
 }
 
-// The flow cases: no exact solution at the particles; their metrics and the density grid.
-void judge_flow(const FlowGeometry& g, const sv::Simulation<2>& sim,
-                const std::filesystem::path& folder, RunOutcome& outcome) {
-  const auto& p = sim.particles();
-  outcome.metrics = g.problem == "wedge" ? wedge_metrics(g, p, sim.n_real())
-                                         : windtunnel_metrics(g, p, sim.n_real());
-  // 100 cells per unit length, whatever the resolution, so successive runs compare cell by cell.
-  const auto nx = static_cast<std::size_t>(std::lround(100 * g.length));
-  const auto ny = static_cast<std::size_t>(std::lround(100 * g.height));
-  write_density_grid(folder / "density_grid.csv",
-                     density_grid(p, sim.n_real(), g.bodies, nx, ny, 0.0, g.length, 0.0, g.height));
-}
-
+// Against the exact solution: the error rows, the problem's metrics, the reference in the last
+// snapshot and exact.csv.
 template <int Dim>
-RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
-                  const RunOptions& options) {
-  PreparedCase<Dim> prepared = prepare_case<Dim>(library, request);  // throws on bad input
-  const CaseSettings& s = prepared.settings;
-  const bool flow = prepared.flow.has_value();
-  std::optional<ExactSolution> exact;
-  if (!flow) exact = exact_solution_of(prepared);
-  if (options.threads > 0) omp_set_num_threads(options.threads);
+void judge_exact(const Problem& problem, const ExactSolution& exact, const sv::Simulation<Dim>& sim,
+                 const CaseSettings& s, const std::filesystem::path& folder, RunOutcome& outcome,
+                 double wall_s) {
+  const double t = sim.time();
+  const SampledExact sampled =
+      sample_exact(sim.particles(), sim.n_real(), exact, t, s.metrics.profile);
+  ErrorRow base;
+  base.case_name = s.case_name;
+  base.variant = s.variant;
+  base.dim = Dim;
+  base.resolution = s.resolution;
+  base.time = t;
+  base.steps = std::size_t(sim.state().step);
+  base.wall_s = wall_s;
+  const auto jumps = exact.jump_positions(t);
+  outcome.errors = compute_error_rows(sampled, Dim, jumps, s.metrics, base);
+  outcome.metrics = problem.metrics(sampled, exact, t, s.metrics);
+  write_reference(sampled, exact, t, folder / (snapshot_name(s.snapshots) + ".h5"));
+  write_exact_profile(sampled, exact, t, s.metrics.profile == ProfileCoordinate::r,
+                      folder / "exact.csv");
+}
 
-  RunOutcome outcome;
-  outcome.folder = options.out_root / run_folder_name(s.case_name, Dim, s.variant, s.resolution);
-  std::filesystem::create_directories(outcome.folder);
-  const auto& folder = outcome.folder;
-  const std::size_t n = prepared.initial.particles.size();
-  nlohmann::json& run = outcome.run;
-  run = {{"case", s.case_name},
-         {"problem", s.problem},
-         {"description", s.description},
-         {"dim", Dim},
-         {"variant", s.variant},
-         {"variant_description", s.variant_description},
-         {"resolution", s.resolution},
-         {"particles", n},
-         {"t_end", s.end_time},
-         {"git_commit", git_commit()},
-         {"build_flags", build_flags()},
-         {"machine", machine_description()},
-         {"threads", omp_get_max_threads()},
-         {"configuration_hash", prepared.parameters.hash()}};
+// A problem with an exact solution is judged against it; one without by its own metrics.
+template <int Dim>
+void judge(const PreparedCase<Dim>& prepared, const std::optional<ExactSolution>& exact,
+           const sv::Simulation<Dim>& sim, RunOutcome& outcome, double wall_s) {
+  if (exact) {
+    judge_exact(*prepared.problem, *exact, sim, prepared.settings, outcome.folder, outcome, wall_s);
+  } else {
+    outcome.metrics =
+        prepared.problem->particle_metrics(prepared, sim.particles(), sim.n_real(), outcome.folder);
+  }
+}
+
+// run.json's description of the run before it starts: the case, the build, the scheme and every
+// parameter.
+template <int Dim>
+nlohmann::json run_description(const PreparedCase<Dim>& prepared, std::size_t particles) {
+  const CaseSettings& s = prepared.settings;
+  nlohmann::json run = {{"case", s.case_name},
+                        {"problem", s.problem},
+                        {"description", s.description},
+                        {"dim", Dim},
+                        {"variant", s.variant},
+                        {"variant_description", s.variant_description},
+                        {"resolution", s.resolution},
+                        {"particles", particles},
+                        {"t_end", s.end_time},
+                        {"git_commit", git_commit()},
+                        {"build_flags", build_flags()},
+                        {"machine", machine_description()},
+                        {"threads", omp_get_max_threads()},
+                        {"configuration_hash", prepared.parameters.hash()}};
   nlohmann::json scheme = nlohmann::json::object();
   for (const auto& [k, v] : sv::parameters(s.scheme)) scheme[k] = v;
   scheme["integrator"] = std::string(sv::to_string(s.options.integrator));
@@ -213,106 +214,128 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
   nlohmann::json parameters = nlohmann::json::object();
   for (const auto& [k, v] : prepared.parameters.resolved()) parameters[k] = v;
   run["parameters"] = parameters;
+  return run;
+}
 
-  const auto start = std::chrono::steady_clock::now();
-  auto wall = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
+// No regularization lattice node inside a body (the inflow buffer lies outside the box, whose
+// lattice the regularization fills).
+template <int Dim>
+sv::BodyPredicate<Dim> inside_bodies(const sv::BoundarySpec<Dim>& boundary) {
+  sv::BodyPredicate<Dim> inside;
+  if constexpr (Dim == 2) {
+    if (!boundary.bodies.empty()) {
+      inside = [outlines = std::vector<sv::BodyOutline>(
+                    boundary.bodies.begin(), boundary.bodies.end())](const sv::Vec<2>& x) {
+        return sv::inside_any(std::span<const sv::BodyOutline>(outlines), x);
+      };
+    }
+  }
+  return inside;
+}
+
+// The box the regularization lattice fills. Past the exit the stream is aimed at (the outflow
+// face across the inflow's axis) the lattice reaches 3 coarse spacings beyond the deletion
+// plane, so that mass flowing out can land beyond it and be removed at the next transfer. A
+// lattice ending at the plane scatters it back in (the scatter spreads each particle over ~2
+// cells), and the flow piled up until an oblique shock stood at 72 deg. The other exits (a
+// mostly tangential stream) keep the box: extended, the scatter bled the tangential stream's
+// mass out through them (p2 8% low). Upper faces only: nodes are laid from box.lo, which must
+// not move.
+template <int Dim>
+sv::WallSpec<Dim> regularization_domain(const PreparedCase<Dim>& prepared,
+                                        const sv::Simulation<Dim>& sim) {
+  sv::WallSpec<Dim> domain = sim.boundary();
+  if (prepared.boundary.inflow) {
+    const auto& plan = *prepared.regularization;
+    const double coarse = plan.levels.h0 / plan.levels.eta;
+    for (const auto& o : prepared.boundary.outflows) {
+      if (o.side == 1 && o.axis == prepared.boundary.inflow->axis) {
+        domain.box.hi[o.axis] += 3.0 * coarse;
+      }
+    }
+  }
+  return domain;
+}
+
+// Regularized SPH: the initial state onto the lattice at the start, then the trigger after
+// every step.
+template <int Dim>
+struct Regularization {
+  std::optional<sv::Regularizer<Dim>> regularizer;
+  sv::ConservationErrors<Dim> start_change;
+};
+
+template <int Dim>
+void start_regularization(const PreparedCase<Dim>& prepared, sv::Simulation<Dim>& sim,
+                          Regularization<Dim>& r) {
+  if (!prepared.regularization) return;
+  r.regularizer.emplace(*prepared.regularization, regularization_domain(prepared, sim),
+                        inside_bodies(prepared.boundary));
+  r.start_change = r.regularizer->start(sim);
+}
+
+// Integrates to the end time: the conservation log at every step, a progress line, the
+// snapshots (the last one always) and their XDMF series. Returns the particle steps taken.
+template <int Dim>
+double step_to_end(const PreparedCase<Dim>& prepared, sv::Simulation<Dim>& sim,
+                   Regularization<Dim>& regularization, const std::filesystem::path& folder,
+                   const RunOptions& options) {
+  const CaseSettings& s = prepared.settings;
+  double particle_steps = 0.0;
   std::vector<sv::XdmfEntry> series;
-  try {
-    sv::Simulation<Dim> sim(std::move(prepared.initial.particles), prepared.boundary, s.scheme,
-                            s.options);
-    double particle_steps = 0.0;
-    // Regularized SPH: the initial state onto the lattice, then the trigger after every step.
-    std::optional<sv::Regularizer<Dim>> regularizer;
-    sv::ConservationErrors<Dim> start_change;
-    if (prepared.regularization) {
-      // The flow cases: no lattice node inside a body (the inflow buffer lies outside the box,
-      // whose lattice the regularization fills).
-      sv::BodyPredicate<Dim> inside_body;
-      if constexpr (Dim == 2) {
-        if (prepared.flow) {
-          const auto& bodies = prepared.flow->bodies;
-          inside_body = [outlines = std::vector<sv::BodyOutline>(bodies.begin(), bodies.end())](
-                            const sv::Vec<2>& x) {
-            return sv::inside_any(std::span<const sv::BodyOutline>(outlines), x);
-          };
-        }
-      }
-      // Past the exit the stream is aimed at (the outflow face across the inflow's axis) the
-      // lattice reaches 3 coarse spacings beyond the deletion plane, so that mass flowing out can
-      // land beyond it and be removed at the next transfer. A lattice ending at the plane
-      // scatters it back in (the scatter spreads each particle over ~2 cells), and the flow
-      // piled up until the wedge's shock stood at 72 deg. The other exits (the wedge's top, a
-      // mostly tangential stream) keep the box: extended, the scatter bled the tangential
-      // stream's mass out through them (p2 8% low). Upper faces only: nodes are laid from
-      // box.lo, which must not move.
-      sv::WallSpec<Dim> domain = sim.boundary();
-      if (prepared.boundary.inflow) {
-        const auto& plan = *prepared.regularization;
-        const double coarse = plan.levels.h0 / plan.levels.eta;
-        for (const auto& o : prepared.boundary.outflows) {
-          if (o.side == 1 && o.axis == prepared.boundary.inflow->axis) {
-            domain.box.hi[o.axis] += 3.0 * coarse;
-          }
-        }
-      }
-      regularizer.emplace(*prepared.regularization, domain, inside_body);
-      start_change = regularizer->start(sim);
+  sv::ConservationLog<Dim> log(folder / "conservation.csv", sim.initial_totals());
+  log.record(0, 0.0, 0.0, sim.initial_totals());
+  auto write = [&](int index) {
+    const std::string name = snapshot_name(index);
+    sv::write_snapshot<Dim>(folder / (name + ".h5"), sim.particles(), sim.n_real(),
+                            metadata(prepared, sim, index + 1));
+    sv::write_xdmf_snapshot(folder / (name + ".xmf"), name + ".h5", sim.n_real(), Dim, sim.time());
+    series.push_back({name + ".h5", sim.n_real(), sim.time()});
+  };
+  if (options.snapshots) write(0);
+  ProgressLine progress(s.case_name + " " + std::to_string(Dim) + "D n=" + number(s.resolution),
+                        s.end_time, options.quiet);
+  for (int k = 1; k <= s.snapshots; ++k) {
+    const double t_out = k == s.snapshots ? s.end_time : s.end_time * k / s.snapshots;
+    while (sim.time() < t_out) {
+      const sv::StepReport r = sim.step(t_out);
+      if (regularization.regularizer) regularization.regularizer->after_step(sim);
+      log.record(r.step, r.time, r.dt, sim.totals());
+      particle_steps += double(sim.n_real());
+      progress.update(std::size_t(r.step), r.time, r.dt, sim.n_real());
     }
-    sv::ConservationLog<Dim> log(folder / "conservation.csv", sim.initial_totals());
-    log.record(0, 0.0, 0.0, sim.initial_totals());
-    auto write = [&](int index) {
-      const std::string name = snapshot_name(index);
-      sv::write_snapshot<Dim>(folder / (name + ".h5"), sim.particles(), sim.n_real(),
-                              metadata(prepared, sim, index + 1));
-      sv::write_xdmf_snapshot(folder / (name + ".xmf"), name + ".h5", sim.n_real(), Dim,
-                              sim.time());
-      series.push_back({name + ".h5", sim.n_real(), sim.time()});
-    };
-    if (options.snapshots) write(0);
-    ProgressLine progress(s.case_name + " " + std::to_string(Dim) + "D n=" + number(s.resolution),
-                          s.end_time, options.quiet);
-    for (int k = 1; k <= s.snapshots; ++k) {
-      const double t_out = k == s.snapshots ? s.end_time : s.end_time * k / s.snapshots;
-      while (sim.time() < t_out) {
-        const sv::StepReport r = sim.step(t_out);
-        if (regularizer) regularizer->after_step(sim);
-        log.record(r.step, r.time, r.dt, sim.totals());
-        particle_steps += double(sim.n_real());
-        progress.update(std::size_t(r.step), r.time, r.dt, sim.n_real());
-      }
-      if (options.snapshots || k == s.snapshots) write(k);
-      sim.sync_point();
-    }
-    progress.finish();
-    log.close();
-    sv::write_xdmf_series(folder / "snapshots.xmf", series, Dim);
+    if (options.snapshots || k == s.snapshots) write(k);
+    sim.sync_point();
+  }
+  progress.finish();
+  log.close();
+  sv::write_xdmf_series(folder / "snapshots.xmf", series, Dim);
+  return particle_steps;
+}
 
-    if (flow) {
-      if constexpr (Dim == 2) judge_flow(*prepared.flow, sim, folder, outcome);
-    } else {
-      judge_exact(*exact, sim, s, folder, outcome, wall());
-    }
+// run.json's conservation record: the totals at the start and the end, the worst errors.
+template <int Dim>
+nlohmann::json conservation_record(const sv::Simulation<Dim>& sim) {
+  const auto worst = sim.worst_errors();
+  double worst_momentum = 0.0;
+  for (int k = 0; k < Dim; ++k) worst_momentum = std::max(worst_momentum, worst.momentum[k]);
+  return {{"initial", totals_json(sim.initial_totals())},
+          {"final", totals_json(sim.totals())},
+          {"worst_relative_error",
+           {{"mass", worst.mass}, {"momentum", worst_momentum}, {"energy", worst.energy}}}};
+}
 
-    const auto worst = sim.worst_errors();
-    double worst_momentum = 0.0;
-    for (int k = 0; k < Dim; ++k) worst_momentum = std::max(worst_momentum, worst.momentum[k]);
-    run["conservation"] = {
-        {"initial", totals_json(sim.initial_totals())},
-        {"final", totals_json(sim.totals())},
-        {"worst_relative_error",
-         {{"mass", worst.mass}, {"momentum", worst_momentum}, {"energy", worst.energy}}}};
-    if (regularizer) {
-      const auto& g = regularizer->summary();
-      const auto drift = sim.remap_drift();
-      double worst_p = 0.0, sum_p = 0.0;
-      for (int k = 0; k < Dim; ++k) {
-        worst_p = std::max(worst_p, g.worst_drift.momentum[k]);
-        sum_p = std::max(sum_p, drift.momentum[k]);
-      }
-      run["regularization"] = {
-          {"count", g.count},
+// run.json's regularization record: how often and why it fired, and what it changed.
+template <int Dim>
+nlohmann::json regularization_record(const Regularization<Dim>& r, const sv::Simulation<Dim>& sim) {
+  const auto& g = r.regularizer->summary();
+  const auto drift = sim.remap_drift();
+  double worst_p = 0.0, sum_p = 0.0;
+  for (int k = 0; k < Dim; ++k) {
+    worst_p = std::max(worst_p, g.worst_drift.momentum[k]);
+    sum_p = std::max(sum_p, drift.momentum[k]);
+  }
+  return {{"count", g.count},
           {"by_interval", g.by_interval},
           {"by_displacement", g.by_displacement},
           {"by_unity_error", g.by_unity_error},
@@ -322,47 +345,105 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
            {{"mass", drift.mass}, {"momentum", sum_p}, {"energy", drift.energy}}},
           {"nearest_node_fallbacks", g.nearest_node_fallbacks},
           {"positive_kernel_fallbacks", g.positive_kernel_fallbacks},
-          {"start", std::string(sv::to_string(regularizer->plan().start))},
+          {"start", std::string(sv::to_string(r.regularizer->plan().start))},
           {"start_relative_change",
-           {{"mass", start_change.mass},
-            {"momentum", start_change.momentum.norm()},
-            {"energy", start_change.energy}}},
-          {"levels", regularizer->plan().levels.max_level},
-          {"finest_level_present", regularizer->grid().max_level()}};
-    }
-    run["steps"] = sim.state().step;
-    run["particle_steps"] = particle_steps;
-    run["final_particles"] = sim.n_real();
-    if (sim.boundaries().open()) {
-      const auto f = sim.net_flux();
-      run["open_boundaries"] = {{"joined", sim.particles_joined()},
-                                {"removed", sim.particles_removed()},
-                                {"net_mass_flux", f.mass},
-                                {"boundary_work", sim.state().boundary_work},
-                                {"corner_fix_energy", sim.corner_fix_energy()}};
-    }
-    run["neighbour_rebuilds"] = sim.neighbour_rebuilds();
-    run["mean_neighbours"] = sim.mean_neighbours();
-    run["status"] = "ok";
-    outcome.ok = true;
-  } catch (const std::runtime_error& e) {
-    // A failed run (invalid particle, time step collapse): reported, not a crash.
-    run["status"] = "failed";
-    run["error"] = e.what();
-    outcome.error = e.what();
-    outcome.ok = false;
+           {{"mass", r.start_change.mass},
+            {"momentum", r.start_change.momentum.norm()},
+            {"energy", r.start_change.energy}}},
+          {"levels", r.regularizer->plan().levels.max_level},
+          {"finest_level_present", r.regularizer->grid().max_level()}};
+}
+
+// run.json's records of a finished run: conservation, regularization, steps, open boundaries
+// and neighbour lists.
+template <int Dim>
+void record_finished_run(const sv::Simulation<Dim>& sim, const Regularization<Dim>& regularization,
+                         double particle_steps, nlohmann::json& run) {
+  run["conservation"] = conservation_record(sim);
+  if (regularization.regularizer)
+    run["regularization"] = regularization_record(regularization, sim);
+  run["steps"] = sim.state().step;
+  run["particle_steps"] = particle_steps;
+  run["final_particles"] = sim.n_real();
+  if (sim.boundaries().open()) {
+    const auto f = sim.net_flux();
+    run["open_boundaries"] = {{"joined", sim.particles_joined()},
+                              {"removed", sim.particles_removed()},
+                              {"net_mass_flux", f.mass},
+                              {"boundary_work", sim.state().boundary_work},
+                              {"corner_fix_energy", sim.corner_fix_energy()}};
   }
-  run["wall_s"] = wall();
+  run["neighbour_rebuilds"] = sim.neighbour_rebuilds();
+  run["mean_neighbours"] = sim.mean_neighbours();
+}
+
+class Stopwatch {
+ public:
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// Sets up the simulation, integrates it and judges it; a failed run throws std::runtime_error.
+template <int Dim>
+void simulate(PreparedCase<Dim>& prepared, const std::optional<ExactSolution>& exact,
+              const RunOptions& options, const Stopwatch& clock, RunOutcome& outcome) {
+  const CaseSettings& s = prepared.settings;
+  sv::Simulation<Dim> sim(std::move(prepared.initial.particles), prepared.boundary, s.scheme,
+                          s.options);
+  Regularization<Dim> regularization;
+  start_regularization(prepared, sim, regularization);
+  const double particle_steps = step_to_end(prepared, sim, regularization, outcome.folder, options);
+  judge(prepared, exact, sim, outcome, clock.seconds());
+  record_finished_run(sim, regularization, particle_steps, outcome.run);
+  outcome.run["status"] = "ok";
+  outcome.ok = true;
+}
+
+// The run's files: errors and metrics of a finished run, run.json always; and the summary.
+void write_outcome(RunOutcome& outcome, const CaseSettings& s, std::size_t particles,
+                   double wall_s) {
+  nlohmann::json& run = outcome.run;
+  run["wall_s"] = wall_s;
   if (run.contains("particle_steps")) {
     run["particle_steps_per_s"] = run["particle_steps"].get<double>() / run["wall_s"].get<double>();
   }
   if (outcome.ok) {
     for (auto& r : outcome.errors) r.wall_s = run["wall_s"];
-    write_errors_files(folder, outcome.errors);
-    write_file_atomically(folder / "metrics.json", outcome.metrics.dump(1) + "\n");
+    write_errors_files(outcome.folder, outcome.errors);
+    write_file_atomically(outcome.folder / "metrics.json", outcome.metrics.dump(1) + "\n");
   }
-  write_file_atomically(folder / "run.json", run.dump(1) + "\n");
-  outcome.summary = summary_text(outcome, s, n);
+  write_file_atomically(outcome.folder / "run.json", run.dump(1) + "\n");
+  outcome.summary = summary_text(outcome, s, particles);
+}
+
+template <int Dim>
+RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
+                  const RunOptions& options) {
+  PreparedCase<Dim> prepared = prepare_case<Dim>(library, request);  // throws on bad input
+  const CaseSettings& s = prepared.settings;
+  const std::optional<ExactSolution> exact = prepared.problem->exact_solution(prepared);
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+
+  RunOutcome outcome;
+  outcome.folder = options.out_root / run_folder_name(s.case_name, Dim, s.variant, s.resolution);
+  std::filesystem::create_directories(outcome.folder);
+  const std::size_t n = prepared.initial.particles.size();
+  outcome.run = run_description(prepared, n);
+  const Stopwatch clock;
+  try {
+    simulate(prepared, exact, options, clock, outcome);
+  } catch (const std::runtime_error& e) {
+    // A failed run (invalid particle, time step collapse): reported, not a crash.
+    outcome.run["status"] = "failed";
+    outcome.run["error"] = e.what();
+    outcome.error = e.what();
+    outcome.ok = false;
+  }
+  write_outcome(outcome, s, n, clock.seconds());
   return outcome;
 }
 

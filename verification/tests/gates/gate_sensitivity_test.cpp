@@ -12,8 +12,10 @@
 
 #include <gtest/gtest.h>
 
+#include <shockbench/reference/riemann.hpp>
 #include <shockbench/verification/gates/gates.hpp>
 #include <shockbench/verification/norms/case_norms.hpp>
+#include <shockbench/verification/problems/problem_registry.hpp>
 
 namespace shockbench::verification {
 namespace {
@@ -58,7 +60,7 @@ RunOutcome judged_run(const WrongState& wrong, int dim, double resolution) {
   RunOutcome out;
   out.ok = true;
   out.errors = compute_error_rows(s, dim, exact.jump_positions(kTime), metrics, base);
-  out.metrics = case_metrics("sod", s, exact, kTime, metrics);
+  out.metrics = find_problem("sod")->metrics(s, exact, kTime, metrics);
   return out;
 }
 

@@ -1,9 +1,8 @@
 #pragma once
-// Error norms and case metrics of a finished run against its exact solution.
+// Error norms of a finished run against its exact solution; the problem's own metrics are its
+// own (problem.hpp).
 
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include <shockbench/solver/core/particle_set.hpp>
 #include <shockbench/verification/norms/errors_file.hpp>
@@ -30,10 +29,5 @@ SampledExact sample_exact(const solver::ParticleSet<Dim>& particles, std::size_t
 std::vector<ErrorRow> compute_error_rows(const SampledExact& s, int dim,
                                          const std::vector<double>& jumps,
                                          const MetricsSpec& metrics, const ErrorRow& base);
-
-// Case-specific figures: Sedov shock radius (peak of the binned radial density) and peak
-// density; Noh post-shock density outside the wall-heating region. Empty object otherwise.
-nlohmann::json case_metrics(const std::string& problem, const SampledExact& s,
-                            const ExactSolution& exact, double t, const MetricsSpec& metrics);
 
 }  // namespace shockbench::verification

@@ -1,9 +1,11 @@
 #pragma once
 // From a case file, a variant and the command line to everything a run needs: the initial
-// particles and boundaries, the scheme, the end time, the exact solution and the metrics.
+// particles and boundaries, the scheme, the end time and the metrics, with the problem
+// (problem.hpp) that set them up and that gives the exact solution and the problem's metrics.
 // All reading goes through one ParameterSet, so every key is validated where it is read and an
 // unknown key is an error naming its file before anything is written.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,7 +18,7 @@
 #include <shockbench/verification/config/parameter_set.hpp>
 #include <shockbench/verification/norms/error_norms.hpp>
 #include <shockbench/verification/problems/exact_solution.hpp>
-#include <shockbench/verification/problems/flow_cases.hpp>
+#include <shockbench/verification/problems/problem.hpp>
 
 namespace shockbench::verification {
 
@@ -53,9 +55,9 @@ struct PreparedCase {
   solver::InitialConditions<Dim> initial;
   // Regularized SPH: set when the Regularization section enables it (case_regularization.hpp).
   std::optional<solver::RegularizationPlan<Dim>> regularization;
-  solver::BoundarySpec<Dim> boundary;  // initial.boundary, plus open faces and bodies if any
-  std::optional<FlowGeometry> flow;    // the flow cases past bodies (flow_cases.hpp)
-  ParameterSet parameters;             // the resolved configuration, every key read
+  solver::BoundarySpec<Dim> boundary;      // initial.boundary, plus open faces and bodies if any
+  std::shared_ptr<const Problem> problem;  // Case:problem's entry of problem_registry.hpp
+  ParameterSet parameters;                 // the resolved configuration, every key read
 };
 
 // The dimension a request runs in (the case's first if the request says 0); throws
@@ -65,11 +67,6 @@ int resolve_dimension(const CaseLibrary& library, const CaseRequest& request);
 // Reads and validates everything; throws ParameterError (bad input) naming file, key and range.
 template <int Dim>
 PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& request);
-
-// The exact solution of a prepared case (Riemann for sod, Sedov, Noh) with the case's states.
-// Throws ParameterError for the flow cases (they have none: is_flow_problem).
-template <int Dim>
-ExactSolution exact_solution_of(const PreparedCase<Dim>& prepared);
 
 // Resolution ladder of a case in a dimension: "ladder" or "quick".
 std::vector<double> resolution_ladder(const CaseLibrary& library, const std::string& case_name,

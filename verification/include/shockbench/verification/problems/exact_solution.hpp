@@ -1,15 +1,15 @@
 #pragma once
-// The exact solution a case is judged against, behind one interface: a profile in x (Sod,
-// planar) or in r (Sedov, Noh), sampled at particle coordinates, with the positions of its jumps.
+// The exact solution a case is judged against, behind one interface: a profile in the case's
+// profile coordinate (x, or r = |x|), sampled at particle coordinates, with the positions of its
+// jumps. Any solution type with the reference/ solutions' two functions will do:
+//   reference::FlowState state(double c, double t) const;
+//   std::vector<reference::Jump> jumps(double t) const;
 
-#include <string>
-#include <variant>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include <shockbench/reference/flow_state.hpp>
-#include <shockbench/reference/noh.hpp>
-#include <shockbench/reference/riemann.hpp>
-#include <shockbench/reference/sedov.hpp>
 
 namespace shockbench::verification {
 
@@ -17,25 +17,29 @@ enum class ProfileCoordinate { x, r };
 
 class ExactSolution {
  public:
-  explicit ExactSolution(reference::RiemannSolution s) : solution_(std::move(s)) {}
-  explicit ExactSolution(reference::SedovSolution s) : solution_(std::move(s)) {}
-  explicit ExactSolution(reference::NohSolution s) : solution_(std::move(s)) {}
+  template <class Solution>
+  explicit ExactSolution(Solution s) : solution_(std::make_shared<Held<Solution>>(std::move(s))) {}
 
-  ProfileCoordinate coordinate() const {
-    return std::holds_alternative<reference::RiemannSolution>(solution_) ? ProfileCoordinate::x
-                                                                         : ProfileCoordinate::r;
-  }
-  // "riemann", "sedov", "noh"
-  std::string name() const;
   // The state at profile coordinate c (x, or r >= 0) and time t.
-  reference::FlowState at(double c, double t) const;
+  reference::FlowState at(double c, double t) const { return solution_->state(c, t); }
   // Positions (in the profile coordinate) of the jumps at time t, sorted.
   std::vector<double> jump_positions(double t) const;
   std::vector<reference::Jump> jumps(double t) const;
 
  private:
-  std::variant<reference::RiemannSolution, reference::SedovSolution, reference::NohSolution>
-      solution_;
+  struct Solution {
+    virtual ~Solution() = default;
+    virtual reference::FlowState state(double c, double t) const = 0;
+    virtual std::vector<reference::Jump> jumps(double t) const = 0;
+  };
+  template <class S>
+  struct Held final : Solution {
+    explicit Held(S s) : solution(std::move(s)) {}
+    reference::FlowState state(double c, double t) const override { return solution.state(c, t); }
+    std::vector<reference::Jump> jumps(double t) const override { return solution.jumps(t); }
+    S solution;
+  };
+  std::shared_ptr<const Solution> solution_;  // immutable, so copies may share it
 };
 
 }  // namespace shockbench::verification

@@ -1,34 +1,33 @@
 #pragma once
-// The supersonic flow cases past solid bodies (docs/method.md sec. 4.1, 4.2): the oblique wedge
-// (problem `wedge`) and the Mach 3 wind tunnel with a forward-facing step (`windtunnel_step`).
-// Both are 2D, start from a cubic lattice at the inflow state with the bodies cut out, and have a
-// supersonic inflow buffer on the left face and an outflow on the right (the wedge also at the
-// top). They have no exact solution to sample at the particles; their metrics (wedge_metrics.hpp,
+// What the supersonic flow problems past solid bodies (docs/method.md sec. 4.1, 4.2) share: the
+// oblique wedge (wedge.cpp) and the Mach 3 wind tunnel with a forward-facing step
+// (windtunnel_step.cpp). Both are 2D, start from a cubic lattice at the inflow state with the
+// bodies cut out, and have a supersonic inflow buffer on the left face and an outflow on the
+// right. They have no exact solution to sample at the particles; their metrics (wedge_metrics.hpp,
 // windtunnel_metrics.hpp) compare what has one number (a shock angle, a plateau, a pitot
-// pressure) with reference/.
+// pressure) with reference/, and a density grid goes beside them for self-convergence.
 //
-// Case keys (section Case, overridable with --set):
-//   wedge:            mach (3), theta_deg (20), x_ramp (0.25), length (2), height (1)
-//   windtunnel_step:  mach (3), step_x (0.6), step_height (0.2), length (3), height (1),
-//                     corner_fix (false), corner_fix_mode (density | internal_energy),
-//                     corner_fix_radius (1.5, in smoothing lengths), corner_fix_entropy
-//                     (normal_shock: the entropy behind the normal shock, that of the gas arriving
-//                     at the corner; inflow: the free stream's)
-//   both:             margin_rows (5): outflow margin in lattice rows
-// InitialConditions: gamma, rho, p (the inflow and initial state; speed = mach * c).
+// Keys both read (overridable with --set):
+//   InitialConditions: gamma, rho (1.4), p (1): the inflow and initial state; speed = mach * c.
+//   Case: mach (3), length, height (1): the measured domain [0, length] x [0, height];
+//         margin_rows (5): outflow margin in lattice rows; departure_mach (0.1): exits.
 
-#include <optional>
+#include <cstddef>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include <shockbench/solver/boundaries/body.hpp>
 #include <shockbench/solver/boundaries/boundary_spec.hpp>
+#include <shockbench/solver/core/particle_set.hpp>
 #include <shockbench/solver/core/scheme.hpp>
 #include <shockbench/solver/setups/initial_conditions.hpp>
 #include <shockbench/solver/stepping/simulation.hpp>
 #include <shockbench/verification/config/parameter_set.hpp>
 
 namespace shockbench::verification {
+
+struct CaseSettings;
 
 struct FlowGeometry {
   std::string problem;  // wedge or windtunnel_step
@@ -51,17 +50,36 @@ struct FlowGeometry {
   std::vector<solver::Body> bodies;
 };
 
-bool is_flow_problem(const std::string& problem);
+// The inflow state and the measured domain (throws ParameterError naming file, key and range).
+FlowGeometry read_flow_domain(ParameterSet& p, const CaseSettings& s, const std::string& problem,
+                              double default_length);
 
-struct FlowSetup {
-  solver::InitialConditions<2> initial;
-  solver::BoundarySpec<2> boundary;
-  FlowGeometry geometry;
-};
+// The lattice spacing, the initial smoothing length, the outflow margin (at least the kernel's
+// reach) and the exits' departure Mach number; after read_flow_domain and the bodies' keys.
+void read_flow_margin(ParameterSet& p, const CaseSettings& s, FlowGeometry& g);
 
-// Reads the keys above (throws ParameterError naming file, key and range).
-FlowSetup flow_setup(ParameterSet& p, const solver::Scheme& scheme,
-                     const solver::SimulationOptions& options, double resolution,
-                     const std::string& problem);
+// An upper estimate of the particle count: at most a few units of length on a side.
+double flow_particle_estimate(const CaseSettings& s);
+
+// The cubic lattice at the inflow state over the domain and the outflow margins, [0, length +
+// margin] x [0, top], with the bodies cut out; its box's faces are open, but for the top face
+// (`top_face`).
+solver::InitialConditions<2> flow_initial_state(const FlowGeometry& g, const solver::Scheme& scheme,
+                                                double top, solver::FaceKind top_face);
+
+// The box's faces of `initial`, the inflow buffer on the left face, the exit on the right and
+// the bodies.
+solver::BoundarySpec<2> flow_boundaries(const FlowGeometry& g, const CaseSettings& s,
+                                        const solver::InitialConditions<2>& initial);
+
+// An exit on the upper face of `axis` at `face`.
+solver::OutflowSpec<2> flow_exit(const FlowGeometry& g, int axis, double face);
+
+// Throws ParameterError naming the problem if the boundaries are inconsistent.
+void validate_flow_boundaries(const solver::BoundarySpec<2>& b, const FlowGeometry& g);
+
+// density_grid.csv of the final particles: 100 cells per unit length over the measured domain.
+void write_flow_density_grid(const std::filesystem::path& folder, const FlowGeometry& g,
+                             const solver::ParticleSet<2>& particles, std::size_t n_real);
 
 }  // namespace shockbench::verification
