@@ -54,6 +54,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"sod --dim 4", "--dim"}, BadInput{"sod --dim 0", "--dim"},
         BadInput{"sod --dim 3 --set InitialConditions:lattice_3d=hexagonal", "lattice_3d"},
         BadInput{"sedov --dim 1", "case sedov runs in 2, 3 dimensions"},
+        BadInput{"sod --set Case:problem=wedge", "--dim: case sod runs in 2 dimensions only"},
         BadInput{"sod --threads 0", "--threads: 0 is out of range"}),
     [](const ::testing::TestParamInfo<BadInput>& info) {
       return "Case" + std::to_string(info.index);
