@@ -4,9 +4,9 @@
 #include "problems/case_keys.hpp"
 
 #include <shockbench/verification/config/case_regularization.hpp>
+#include <shockbench/verification/config/memory_check.hpp>
 #include <shockbench/verification/problems/case_setup.hpp>
 #include <shockbench/verification/problems/problem_registry.hpp>
-#include <shockbench/verification/run/memory_check.hpp>
 
 namespace shockbench::verification {
 namespace {

@@ -5,8 +5,9 @@
 #include <vector>
 
 #include <shockbench/solver/core/particle_set.hpp>
+#include <shockbench/verification/norms/error_norms.hpp>
 #include <shockbench/verification/norms/errors_file.hpp>
-#include <shockbench/verification/problems/case_setup.hpp>
+#include <shockbench/verification/norms/exact_solution.hpp>
 
 namespace shockbench::verification {
 

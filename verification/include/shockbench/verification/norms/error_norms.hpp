@@ -14,6 +14,8 @@
 #include <string_view>
 #include <vector>
 
+#include <shockbench/verification/norms/exact_solution.hpp>
+
 namespace shockbench::verification {
 
 enum class Weighting { particle, volume };
@@ -43,6 +45,15 @@ struct MaskSpec {
   std::vector<double> walls;     // wall positions in the same coordinate
   double wall_window_h = 0.0;    // k for the walls
   bool empty() const { return jump_window_h == 0 && origin_window_h == 0 && wall_window_h == 0; }
+};
+
+// Which norms a case reports: the profile coordinate, the bins of binned profiles, the window of
+// the coordinate the norms cover, and the mask around jumps and the origin.
+struct MetricsSpec {
+  ProfileCoordinate profile = ProfileCoordinate::x;
+  std::size_t bins = 100;
+  double window_lo = -1e300, window_hi = 1e300;  // norms only inside [lo, hi] of the coordinate
+  MaskSpec mask;
 };
 
 // One flag per particle: 1 = kept. `coordinate` is x (planar) or r (radial) of each particle.

@@ -17,7 +17,7 @@
 #include <shockbench/verification/config/case_library.hpp>
 #include <shockbench/verification/config/parameter_set.hpp>
 #include <shockbench/verification/norms/error_norms.hpp>
-#include <shockbench/verification/problems/exact_solution.hpp>
+#include <shockbench/verification/norms/exact_solution.hpp>
 #include <shockbench/verification/problems/problem.hpp>
 
 namespace shockbench::verification {
@@ -28,13 +28,6 @@ struct CaseRequest {
   double resolution = 0.0;  // 0: the case's default
   std::string variant = "standard";
   std::vector<std::string> overrides;  // "Section:key=value"
-};
-
-struct MetricsSpec {
-  ProfileCoordinate profile = ProfileCoordinate::x;
-  std::size_t bins = 100;
-  double window_lo = -1e300, window_hi = 1e300;  // norms only inside [lo, hi] of the coordinate
-  MaskSpec mask;
 };
 
 // The case as read: problem-independent settings.

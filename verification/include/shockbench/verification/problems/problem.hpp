@@ -21,7 +21,7 @@
 #include <shockbench/solver/core/particle_set.hpp>
 #include <shockbench/solver/setups/initial_conditions.hpp>
 #include <shockbench/verification/config/parameter_set.hpp>
-#include <shockbench/verification/problems/exact_solution.hpp>
+#include <shockbench/verification/norms/exact_solution.hpp>
 
 namespace shockbench::verification {
 

@@ -10,9 +10,9 @@
 #include <numbers>
 
 #include <shockbench/reference/oblique_shock.hpp>
-#include <shockbench/verification/norms/flow_metrics.hpp>
 #include <shockbench/verification/problems/case_setup.hpp>
-#include <shockbench/verification/problems/flow_cases.hpp>
+#include <shockbench/verification/problems/flow/flow_cases.hpp>
+#include <shockbench/verification/problems/flow/flow_metrics.hpp>
 
 namespace shockbench::verification {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <unistd.h>
 
+#include <shockbench/verification/config/memory_check.hpp>
 #include <shockbench/verification/config/parameter_set.hpp>
-#include <shockbench/verification/run/memory_check.hpp>
 
 namespace shockbench::verification {
 

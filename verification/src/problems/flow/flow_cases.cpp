@@ -2,9 +2,9 @@
 
 #include <shockbench/solver/kernels/kernel_type.hpp>
 #include <shockbench/solver/setups/lattice.hpp>
-#include <shockbench/verification/norms/flow_metrics.hpp>
 #include <shockbench/verification/problems/case_setup.hpp>
-#include <shockbench/verification/problems/flow_cases.hpp>
+#include <shockbench/verification/problems/flow/flow_cases.hpp>
+#include <shockbench/verification/problems/flow/flow_metrics.hpp>
 
 namespace shockbench::verification {
 

@@ -1,4 +1,4 @@
-#include <shockbench/verification/problems/exact_solution.hpp>
+#include <shockbench/verification/norms/exact_solution.hpp>
 
 namespace shockbench::verification {
 

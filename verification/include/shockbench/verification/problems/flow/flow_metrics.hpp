@@ -36,7 +36,7 @@
 #include <nlohmann/json.hpp>
 
 #include <shockbench/solver/core/particle_set.hpp>
-#include <shockbench/verification/problems/flow_cases.hpp>
+#include <shockbench/verification/problems/flow/flow_cases.hpp>
 
 namespace shockbench::verification {
 

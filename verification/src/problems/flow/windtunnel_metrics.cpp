@@ -2,10 +2,10 @@
 #include <cmath>
 #include <numeric>
 
-#include "norms/shock_fronts.hpp"
+#include "problems/flow/shock_fronts.hpp"
 
 #include <shockbench/reference/oblique_shock.hpp>
-#include <shockbench/verification/norms/flow_metrics.hpp>
+#include <shockbench/verification/problems/flow/flow_metrics.hpp>
 
 namespace shockbench::verification {
 namespace {

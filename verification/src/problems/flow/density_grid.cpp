@@ -6,7 +6,7 @@
 #include <string>
 
 #include <shockbench/solver/kernels/cubic_spline.hpp>
-#include <shockbench/verification/norms/flow_metrics.hpp>
+#include <shockbench/verification/problems/flow/flow_metrics.hpp>
 
 namespace shockbench::verification {
 

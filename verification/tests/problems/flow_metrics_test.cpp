@@ -10,7 +10,7 @@
 #include <shockbench/reference/oblique_shock.hpp>
 #include <shockbench/solver/setups/lattice.hpp>
 #include <shockbench/testing/close_to.hpp>
-#include <shockbench/verification/norms/flow_metrics.hpp>
+#include <shockbench/verification/problems/flow/flow_metrics.hpp>
 
 namespace shockbench::verification {
 namespace {
