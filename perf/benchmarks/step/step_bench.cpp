@@ -80,7 +80,7 @@ void run_steps(benchmark::State& state, const std::string& case_name, double res
     ++steps;
     benchmark::DoNotOptimize(sim.particles().x.data());
   }
-  const double volume = volume_error(sim.particles(), n, sim.boundary().box);
+  const double volume = volume_error(sim.particles(), n, sim.box_faces().box);
   const double energy = std::abs(sim.worst_errors().energy);
   state.counters["volume_error"] = volume;
   state.counters["energy_error"] = energy;

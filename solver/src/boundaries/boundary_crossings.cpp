@@ -20,7 +20,7 @@ std::size_t wrap_periodic(ParticleSet<Dim>& particles, std::size_t n_real, const
 
 template <int Dim>
 std::size_t reflect_at_walls(ParticleSet<Dim>& particles, std::size_t n_real,
-                             const WallSpec<Dim>& spec) {
+                             const BoxFaces<Dim>& spec) {
   std::size_t reflections = 0;
   for (int k = 0; k < Dim; ++k) {
     const bool lower = spec.is_wall(k, 0);
@@ -54,7 +54,7 @@ std::size_t reflect_at_walls(ParticleSet<Dim>& particles, std::size_t n_real,
 
 #define SHOCKBENCH_INSTANTIATE(D)                                                     \
   template std::size_t wrap_periodic<D>(ParticleSet<D>&, std::size_t, const Box<D>&); \
-  template std::size_t reflect_at_walls<D>(ParticleSet<D>&, std::size_t, const WallSpec<D>&);
+  template std::size_t reflect_at_walls<D>(ParticleSet<D>&, std::size_t, const BoxFaces<D>&);
 SHOCKBENCH_INSTANTIATE(1)
 SHOCKBENCH_INSTANTIATE(2)
 SHOCKBENCH_INSTANTIATE(3)

@@ -8,15 +8,15 @@ namespace shockbench::solver {
 
 template <int Dim>
 void BoundarySpec<Dim>::validate() const {
-  walls.validate();
+  box_faces.validate();
   auto require_open = [&](int axis, int side, const std::string& what) {
     if (axis < 0 || axis >= Dim || (side != 0 && side != 1)) {
       throw std::invalid_argument(what + ": axis must be 0 .. Dim - 1 and side 0 or 1");
     }
-    if (walls.faces[axis][side] != FaceKind::open) {
+    if (box_faces.faces[axis][side] != FaceKind::open) {
       throw std::invalid_argument(what + ": the face (axis " + std::to_string(axis) + ", side "
-                                  + std::to_string(side) + ") must be open in the walls, not "
-                                  + std::string(to_string(walls.faces[axis][side])));
+                                  + std::to_string(side) + ") must be open in box_faces, not "
+                                  + std::string(to_string(box_faces.faces[axis][side])));
     }
   };
   if (inflow) require_open(inflow->axis, inflow->side, "BoundarySpec.inflow");

@@ -9,7 +9,7 @@ namespace shockbench::solver {
 
 template <int Dim>
 std::size_t WallGhosts<Dim>::make(ParticleSet<Dim>& particles, std::size_t n_real,
-                                  const WallSpec<Dim>& spec, double reach) {
+                                  const BoxFaces<Dim>& spec, double reach) {
   spec.validate();
   if (!(reach > 0.0) || !std::isfinite(reach)) {
     throw std::invalid_argument("wall ghosts: reach must be finite and > 0 (got "

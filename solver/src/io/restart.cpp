@@ -45,7 +45,7 @@ void record_run_state(const Simulation<Dim>& simulation, SnapshotMetadata<Dim>& 
   }
   a.emplace_back("InitialKinetic", initial.kinetic);
   a.emplace_back("InitialThermal", initial.thermal);
-  if (simulation.boundaries().open() || simulation.boundaries().corner_fix.options.enabled) {
+  if (simulation.boundary_spec().open() || simulation.boundary_spec().corner_fix.options.enabled) {
     a.emplace_back("InflowRowsJoined", s.inflow_rows_joined);
     a.emplace_back("NetMass", s.net_mass);
     for (int k = 0; k < Dim; ++k) {

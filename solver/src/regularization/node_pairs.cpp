@@ -116,7 +116,7 @@ class NodeBins {
 
 // The reflection patterns of x within reach r of wall faces, 0 (direct) first.
 template <int Dim>
-std::size_t wall_patterns(const Vec<Dim>& x, double r, const WallSpec<Dim>& domain,
+std::size_t wall_patterns(const Vec<Dim>& x, double r, const BoxFaces<Dim>& domain,
                           bool mirror_walls, std::array<ReflectionPattern, 27>& out) {
   std::array<std::array<ReflectionPattern, 3>, Dim> options{};
   std::array<std::size_t, Dim> n_options{};
@@ -151,7 +151,7 @@ std::size_t wall_patterns(const Vec<Dim>& x, double r, const WallSpec<Dim>& doma
 template <int Dim>
 NodePairs find_node_pairs(std::span<const Vec<Dim>> x, std::span<const double> reach,
                           std::span<const Vec<Dim>> nodes, std::span<const double> node_reach,
-                          const WallSpec<Dim>& domain, bool mirror_walls, NodeSearch search) {
+                          const BoxFaces<Dim>& domain, bool mirror_walls, NodeSearch search) {
   domain.validate();
   if (x.size() != reach.size()) {
     throw std::invalid_argument("find_node_pairs: x and reach must have the same length");
@@ -255,7 +255,7 @@ NodePairs transpose_node_pairs(const NodePairs& pairs, std::size_t n_columns) {
 #define SHOCKBENCH_INSTANTIATE(D)                                                         \
   template NodePairs find_node_pairs<D>(std::span<const Vec<D>>, std::span<const double>, \
                                         std::span<const Vec<D>>, std::span<const double>, \
-                                        const WallSpec<D>&, bool, NodeSearch);
+                                        const BoxFaces<D>&, bool, NodeSearch);
 SHOCKBENCH_INSTANTIATE(1)
 SHOCKBENCH_INSTANTIATE(2)
 SHOCKBENCH_INSTANTIATE(3)

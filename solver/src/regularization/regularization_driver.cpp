@@ -67,7 +67,7 @@ void RegularizationPlan<Dim>::validate() const {
 }
 
 template <int Dim>
-Regularizer<Dim>::Regularizer(RegularizationPlan<Dim> plan, const WallSpec<Dim>& domain,
+Regularizer<Dim>::Regularizer(RegularizationPlan<Dim> plan, const BoxFaces<Dim>& domain,
                               BodyPredicate<Dim> inside_body)
     : plan_(std::move(plan)), domain_(domain), inside_body_(std::move(inside_body)) {
   plan_.validate();

@@ -114,7 +114,7 @@ void validate_inputs(const ParticleSet<Dim>& old, std::size_t n_real, const Leve
 template <int Dim>
 Regularized<Dim> regularize(const ParticleSet<Dim>& old, std::size_t n_real,
                             const LevelNodes<Dim>& nodes, const LevelHierarchy& levels,
-                            const WallSpec<Dim>& domain, const RegularizationOptions& options,
+                            const BoxFaces<Dim>& domain, const RegularizationOptions& options,
                             std::int64_t first_id) {
   options.validate();
   levels.validate();
@@ -189,7 +189,7 @@ Regularized<Dim> regularize(const ParticleSet<Dim>& old, std::size_t n_real,
 
 #define SHOCKBENCH_INSTANTIATE(D)                                                                 \
   template Regularized<D> regularize<D>(const ParticleSet<D>&, std::size_t, const LevelNodes<D>&, \
-                                        const LevelHierarchy&, const WallSpec<D>&,                \
+                                        const LevelHierarchy&, const BoxFaces<D>&,                \
                                         const RegularizationOptions&, std::int64_t);
 SHOCKBENCH_INSTANTIATE(1)
 SHOCKBENCH_INSTANTIATE(2)

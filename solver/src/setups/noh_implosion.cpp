@@ -46,7 +46,7 @@ InitialConditions<Dim> noh_implosion(const NohParams& q) {
 
   std::array<FaceKind, Dim> kinds{};
   kinds.fill(FaceKind::open);
-  ic.boundary = WallSpec<Dim>::with_axes(lattice.geometry.lo, lattice.geometry.hi, kinds);
+  ic.boundary = BoxFaces<Dim>::with_axes(lattice.geometry.lo, lattice.geometry.hi, kinds);
   ic.lattices = {lattice.geometry};
   return ic;
 }

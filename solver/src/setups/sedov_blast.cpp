@@ -57,7 +57,7 @@ InitialConditions<Dim> sedov_blast(const SedovParams& q) {
 
   std::array<FaceKind, Dim> kinds{};
   kinds.fill(q.faces);
-  ic.boundary = WallSpec<Dim>::with_axes(lattice.geometry.lo, lattice.geometry.hi, kinds);
+  ic.boundary = BoxFaces<Dim>::with_axes(lattice.geometry.lo, lattice.geometry.hi, kinds);
   ic.lattices = {lattice.geometry};
   return ic;
 }

@@ -106,7 +106,7 @@ InitialConditions<Dim> sod_shock_tube(const SodParams& q) {
   kinds[0] = q.x_faces;
   Vec<Dim> lo = lo_left;
   Vec<Dim> hi = hi_right;
-  ic.boundary = WallSpec<Dim>::with_axes(lo, hi, kinds);
+  ic.boundary = BoxFaces<Dim>::with_axes(lo, hi, kinds);
   ic.lattices = {left.geometry, right.geometry};
   return ic;
 }

@@ -138,7 +138,7 @@ void Simulation<Dim>::make_boundary_blocks(StepReport& report) {
     // its body, and a departed particle moving on at its velocity can drift into a body or
     // through a box wall: those are dropped.
     std::function<bool(const Vec<Dim>&)> in_the_fluid = [this](const Vec<Dim>& x) {
-      if (spec_.walls.beyond_a_wall(x)) return false;
+      if (spec_.box_faces.beyond_a_wall(x)) return false;
       if constexpr (Dim == 2) {
         if (inside_any(std::span<const BodyOutline>(outlines_), x)) return false;
       }
@@ -150,8 +150,8 @@ void Simulation<Dim>::make_boundary_blocks(StepReport& report) {
     }
   }
   box_offset_ = particles_.size();
-  if (spec_.walls.has_walls()) {
-    report.ghosts += ghosts_.make(particles_, box_offset_, spec_.walls, reach);
+  if (spec_.box_faces.has_walls()) {
+    report.ghosts += ghosts_.make(particles_, box_offset_, spec_.box_faces, reach);
   }
 }
 
@@ -175,7 +175,7 @@ void Simulation<Dim>::update_boundary_blocks() {
 
 template <int Dim>
 void Simulation<Dim>::rebuild(StepReport& report) {
-  const Box<Dim>& box = spec_.walls.box;
+  const Box<Dim>& box = spec_.box_faces.box;
   particles_.resize(n_real_);  // drop the ghosts; they are made anew below
   wrap_periodic(particles_, n_real_, box);
   if (sort_due_ || state_.step - last_sort_step_ >= kSortInterval) {
@@ -201,7 +201,7 @@ void Simulation<Dim>::rebuild(StepReport& report) {
 }
 
 template <int Dim>
-void Simulation<Dim>::transfer(StepReport& report) {
+void Simulation<Dim>::exchange_open_boundaries(StepReport& report) {
   // Only when something crosses: removing or joining erases the boundary blocks.
   bool due = false;
   if (buffer_) {
@@ -287,7 +287,7 @@ double Simulation<Dim>::boundary_power(const std::vector<Vec<Dim>>* velocities) 
 
 template <int Dim>
 void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
-  const Box<Dim>& box = spec_.walls.box;
+  const Box<Dim>& box = spec_.box_faces.box;
   if (!force_rebuild_ && blocks_in_place()) {
     update_boundary_blocks();  // ghosts follow their parents' drift, the buffer its clock
   }
@@ -370,7 +370,7 @@ void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
 
 template <int Dim>
 std::size_t Simulation<Dim>::reflect_all(StepReport* report) {
-  std::size_t count = reflect_at_walls(particles_, n_real_, spec_.walls);
+  std::size_t count = reflect_at_walls(particles_, n_real_, spec_.box_faces);
   if constexpr (Dim == 2) {
     if (!outlines_.empty()) {
       count += reflect_out_of_bodies(particles_, n_real_, std::span<const BodyOutline>(outlines_));
@@ -450,7 +450,7 @@ StepReport Simulation<Dim>::step(double t_stop) {
     throw std::invalid_argument("step: t_stop " + std::to_string(t_stop)
                                 + " is not after the current time " + std::to_string(state_.time));
   }
-  if (spec_.open()) transfer(report);
+  if (spec_.open()) exchange_open_boundaries(report);
   // Between steps, on the state the integrator carries (v, u at the full step), so the reset
   // persists; the evaluation of this step then takes p from the new u.
   corner_fix(report);
@@ -564,7 +564,7 @@ double Simulation<Dim>::mean_neighbours() const {
   for (std::size_t i = 0; i < n_real_; ++i) {
     const double r = support_ * particles_.h[i];
     for (std::uint32_t j : list_.of(i)) {
-      if (spec_.walls.box.separation(particles_.x[i], particles_.x[j]).squaredNorm() < r * r) {
+      if (spec_.box_faces.box.separation(particles_.x[i], particles_.x[j]).squaredNorm() < r * r) {
         ++count;
       }
     }

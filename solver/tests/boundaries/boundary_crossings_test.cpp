@@ -22,7 +22,7 @@ ParticleSet<2> three_particles() {
 TEST(BoundaryCrossings, ReflectsSpecularlyAtWallsAndCounts) {
   // x: walls; y: periodic (untouched by the reflection).
   const auto spec =
-      WallSpec<2>::with_axes(Vec<2>(0, 0), Vec<2>(1, 1), {FaceKind::wall, FaceKind::periodic});
+      BoxFaces<2>::with_axes(Vec<2>(0, 0), Vec<2>(1, 1), {FaceKind::wall, FaceKind::periodic});
   auto p = three_particles();
   EXPECT_EQ(reflect_at_walls(p, 3, spec), 2u);
   EXPECT_TRUE(close_abs(p.x[0][0], 0.01, 1e-15, "reflected x at lower wall"));
@@ -34,7 +34,7 @@ TEST(BoundaryCrossings, ReflectsSpecularlyAtWallsAndCounts) {
 }
 
 TEST(BoundaryCrossings, OpenFacesAndGhostRangeAreLeftAlone) {
-  auto spec = WallSpec<2>::with_axes(Vec<2>(0, 0), Vec<2>(1, 1), {FaceKind::wall, FaceKind::open});
+  auto spec = BoxFaces<2>::with_axes(Vec<2>(0, 0), Vec<2>(1, 1), {FaceKind::wall, FaceKind::open});
   spec.faces[0][1] = FaceKind::open;
   auto p = three_particles();
   EXPECT_EQ(reflect_at_walls(p, 2, spec), 1u);  // particle 2 is beyond n_real and an open face
@@ -43,7 +43,7 @@ TEST(BoundaryCrossings, OpenFacesAndGhostRangeAreLeftAlone) {
 
 TEST(BoundaryCrossings, ThrowsNamingAParticleThatJumpedTheBox) {
   const auto spec =
-      WallSpec<2>::with_axes(Vec<2>(0, 0), Vec<2>(1, 1), {FaceKind::wall, FaceKind::wall});
+      BoxFaces<2>::with_axes(Vec<2>(0, 0), Vec<2>(1, 1), {FaceKind::wall, FaceKind::wall});
   auto p = three_particles();
   p.x[1][0] = 2.5;
   try {

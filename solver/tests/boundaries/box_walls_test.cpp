@@ -52,7 +52,7 @@ std::vector<Vec<Dim>> scattered(std::size_t n, const Vec<Dim>& lo, const Vec<Dim
 // particle is closer to it than reach.
 template <int Dim>
 std::set<std::pair<std::size_t, int>> expected_ghosts(const ParticleSet<Dim>& p, std::size_t n,
-                                                      const WallSpec<Dim>& spec, double reach) {
+                                                      const BoxFaces<Dim>& spec, double reach) {
   std::set<std::pair<std::size_t, int>> out;
   int combos = 1;
   for (int k = 0; k < Dim; ++k) combos *= 3;
@@ -94,8 +94,8 @@ std::vector<double> summation_density(const ParticleSet<Dim>& p, const Box<Dim>&
 
 TEST(WallGhosts, EveryParticleWithinReachHasItsMirrorsAndNoneBeyond) {
   // Axis 0: walls both sides; axis 1: wall below, open above.
-  WallSpec<2> spec =
-      WallSpec<2>::with_axes(Vec<2>(0, 0), Vec<2>(1, 0.6), {FaceKind::wall, FaceKind::wall});
+  BoxFaces<2> spec =
+      BoxFaces<2>::with_axes(Vec<2>(0, 0), Vec<2>(1, 0.6), {FaceKind::wall, FaceKind::wall});
   spec.faces[1][1] = FaceKind::open;
   const double reach = 0.15;
   auto p = particles_at<2>(scattered<2>(400, spec.box.lo, spec.box.hi), 1.0, 0.05);
@@ -114,7 +114,7 @@ TEST(WallGhosts, EveryParticleWithinReachHasItsMirrorsAndNoneBeyond) {
 }
 
 TEST(WallGhosts, CornerGetsDoubleAndTripleMirrors) {
-  const auto spec = WallSpec<3>::with_axes(Vec<3>(0, 0, 0), Vec<3>(1, 1, 1),
+  const auto spec = BoxFaces<3>::with_axes(Vec<3>(0, 0, 0), Vec<3>(1, 1, 1),
                                            {FaceKind::wall, FaceKind::wall, FaceKind::wall});
   auto p = particles_at<3>({Vec<3>(0.1, 0.2, 0.05), Vec<3>(0.1, 0.5, 0.5), Vec<3>(0.5, 0.5, 0.5),
                             Vec<3>(0.9, 0.95, 0.5)},
@@ -147,7 +147,7 @@ TEST(WallGhosts, CornerGetsDoubleAndTripleMirrors) {
 
 TEST(WallGhosts, UpdateMirrorsFieldsFromParents) {
   const auto spec =
-      WallSpec<2>::with_axes(Vec<2>(0, 0), Vec<2>(1, 1), {FaceKind::wall, FaceKind::periodic});
+      BoxFaces<2>::with_axes(Vec<2>(0, 0), Vec<2>(1, 1), {FaceKind::wall, FaceKind::periodic});
   auto p = particles_at<2>({Vec<2>(0.05, 0.5), Vec<2>(0.5, 0.5), Vec<2>(0.97, 0.02)}, 2.0, 0.05);
   WallGhosts<2> ghosts;
   ASSERT_EQ(ghosts.make(p, 3, spec, 0.1), 2u);  // y is periodic: no ghosts there
@@ -198,7 +198,7 @@ TEST(WallGhosts, UpdateMirrorsFieldsFromParents) {
 }
 
 TEST(WallGhosts, GhostsNeverLieInsideTheFluidAndMakeReplacesOldGhosts) {
-  const auto spec = WallSpec<3>::with_axes(Vec<3>(-1, 0, 0), Vec<3>(1, 0.5, 0.5),
+  const auto spec = BoxFaces<3>::with_axes(Vec<3>(-1, 0, 0), Vec<3>(1, 0.5, 0.5),
                                            {FaceKind::wall, FaceKind::wall, FaceKind::open});
   auto p = particles_at<3>(scattered<3>(2000, spec.box.lo, spec.box.hi), 1.0, 0.05);
   WallGhosts<3> ghosts;
@@ -217,7 +217,7 @@ TEST(WallGhosts, GhostsNeverLieInsideTheFluidAndMakeReplacesOldGhosts) {
 
 TEST(WallGhosts, RejectsBadReachAndParticlesOutsideWalls) {
   const auto spec =
-      WallSpec<1>::with_axes(Vec<1>(0.0), Vec<1>(1.0), std::array<FaceKind, 1>{FaceKind::wall});
+      BoxFaces<1>::with_axes(Vec<1>(0.0), Vec<1>(1.0), std::array<FaceKind, 1>{FaceKind::wall});
   auto p = particles_at<1>({Vec<1>(0.5)}, 1.0, 0.1);
   WallGhosts<1> ghosts;
   EXPECT_THROW(ghosts.make(p, 1, spec, 0.0), std::invalid_argument);
@@ -234,7 +234,7 @@ void expect_uniform_density_with_ghosts(const std::array<FaceKind, Dim>& kinds, 
   using K = Kernel<CubicSpline, Dim>;
   const Vec<Dim> lo = Vec<Dim>::Zero();
   const Vec<Dim> hi = Vec<Dim>::Ones();
-  const auto spec = WallSpec<Dim>::with_axes(lo, hi, kinds);
+  const auto spec = BoxFaces<Dim>::with_axes(lo, hi, kinds);
   const auto lat = make_lattice<Dim>(LatticeType::cubic, lo, hi, 1.0 / resolution);
   const double h = CubicSpline::default_eta * lat.geometry.mean_spacing();
   auto p = particles_at<Dim>(lat.positions, lat.geometry.cell_volume, h);
@@ -274,7 +274,7 @@ TEST(WallGhosts, SummationDensityWithWallsAndPeriodicAxisIsUniform) {
 void expect_hex_density_error_below(int wall_axis, double bound) {
   std::array<FaceKind, 2> kinds{FaceKind::periodic, FaceKind::periodic};
   kinds[wall_axis] = FaceKind::wall;
-  const auto spec = WallSpec<2>::with_axes(Vec<2>(0, 0), Vec<2>(1, 1), kinds);
+  const auto spec = BoxFaces<2>::with_axes(Vec<2>(0, 0), Vec<2>(1, 1), kinds);
   const auto lat = make_lattice<2>(LatticeType::close_packed, spec.box.lo, spec.box.hi, 1.0 / 24);
   const double h = CubicSpline::default_eta * lat.geometry.mean_spacing();
   auto p = particles_at<2>(lat.positions, lat.geometry.cell_volume, h);

@@ -57,8 +57,8 @@ TEST(OpenBoundaries, WindTunnelStackGivesTheInteriorDensityEverywhere) {
   in.first_id = static_cast<std::int64_t>(n_real);
   InflowBuffer<2> buffer(in);
   OutflowBoundary<2> outflow(OutflowSpec<2>{0, 1, 3.0, margin, spacing});
-  WallSpec<2> box =
-      WallSpec<2>::with_axes(Vec<2>(0, 0), Vec<2>(3 + margin, 1), {FaceKind::open, FaceKind::open});
+  BoxFaces<2> box =
+      BoxFaces<2>::with_axes(Vec<2>(0, 0), Vec<2>(3 + margin, 1), {FaceKind::open, FaceKind::open});
   box.faces[1][1] = FaceKind::wall;  // the top; the floor is the polygon wall
   PolygonWallGhosts walls;
   WallGhosts<2> top;

@@ -36,8 +36,8 @@ constexpr double rho0 = 1.0;
 constexpr double pressure = 1.0;
 constexpr double gamma_gas = 1.4;
 
-WallSpec<2> jump_domain() {
-  return WallSpec<2>::with_axes(Vec<2>(0.0, 0.0), Vec<2>(2.0, 0.75),
+BoxFaces<2> jump_domain() {
+  return BoxFaces<2>::with_axes(Vec<2>(0.0, 0.0), Vec<2>(2.0, 0.75),
                                 {FaceKind::periodic, FaceKind::periodic});
 }
 

@@ -17,7 +17,7 @@ namespace {
 // direct pair with node 0 (distance 0.3); its image at -0.2 is 0.7 from node 0 (a mirror pair);
 // node 1 is 1.3 away (no pair).
 TEST(NodePairs, HandCountedWallImage) {
-  const auto domain = WallSpec<1>::with_axes(Vec<1>(0.0), Vec<1>(3.0), {FaceKind::wall});
+  const auto domain = BoxFaces<1>::with_axes(Vec<1>(0.0), Vec<1>(3.0), {FaceKind::wall});
   const std::vector<Vec<1>> x{Vec<1>(0.2)};
   const std::vector<double> reach{1.0};
   const std::vector<Vec<1>> nodes{Vec<1>(0.5), Vec<1>(1.5), Vec<1>(2.5)};

@@ -48,7 +48,7 @@ RegularizationPlan<Dim> plan_of(const LevelHierarchy& levels, int interval) {
 }
 
 // Two levels in a 2D box (fine half x >= 0.5), particles on the nodes, perturbed, random fields.
-ParticleSet<2> disordered_two_level(const WallSpec<2>& domain, const LevelHierarchy& levels,
+ParticleSet<2> disordered_two_level(const BoxFaces<2>& domain, const LevelHierarchy& levels,
                                     std::uint32_t seed) {
   auto grid = make_level_grid(domain.box, levels);
   LevelRegions<2> regions;
@@ -224,7 +224,7 @@ std::pair<long, long> key_of(const Vec<2>& x, double fine) {
 }
 
 TEST(RegularizationRun, OnTheLatticeNothingChangesWallsIncluded) {
-  const auto domain = WallSpec<2>::with_axes(Vec<2>::Zero(), Vec<2>(1.0, 0.75),
+  const auto domain = BoxFaces<2>::with_axes(Vec<2>::Zero(), Vec<2>(1.0, 0.75),
                                              {FaceKind::wall, FaceKind::periodic});
   for (const double eta : {1.2, 1.5}) {
     for (const auto smoothing : {TransferSmoothing::particle, TransferSmoothing::m4prime}) {
@@ -304,7 +304,7 @@ TEST(RegularizationRun, GatherKeepsALinearFieldInTheInterior) {
 }
 
 TEST(RegularizationRun, NoHolesOrOverlapsNextToAWallAfterRunning) {
-  const auto domain = WallSpec<2>::with_axes(Vec<2>::Zero(), Vec<2>(1.0, 0.5),
+  const auto domain = BoxFaces<2>::with_axes(Vec<2>::Zero(), Vec<2>(1.0, 0.5),
                                              {FaceKind::wall, FaceKind::periodic});
   const LevelHierarchy levels{.h0 = 1.2 / 16.0, .eta = 1.2, .max_level = 1};
   auto p = test::particles_on_nodes(make_level_nodes<2>(make_level_grid(domain.box, levels), {}),

@@ -88,7 +88,7 @@ NormalVelocity flow_along(const Segment& wall, const Lattice<2>& lattice, double
   const Vec<2> t = wall.unit_tangent();
   const Body half_plane{name, {wall.a - 3.0 * t, wall.b + 3.0 * t}, false};
   BoundarySpec<2> spec(
-      WallSpec<2>::with_axes(Vec<2>(0, 0), Vec<2>(1, 1), {FaceKind::open, FaceKind::open}));
+      BoxFaces<2>::with_axes(Vec<2>(0, 0), Vec<2>(1, 1), {FaceKind::open, FaceKind::open}));
   spec.bodies = {half_plane};
   Simulation<2> sim(uniform_particles(lattice, spec.bodies, 1.0, 1.0, speed * t), spec,
                     standard_scheme());
@@ -160,7 +160,7 @@ Channel mach3_channel(const SimulationOptions& options) {
   Channel c;
   c.row = lattice.geometry.rows[1];
   c.particles = uniform_particles(lattice, {}, state.rho, state.p, Vec<2>(state.speed, 0));
-  c.spec = BoundarySpec<2>(WallSpec<2>::with_axes(Vec<2>(0, 0), Vec<2>(1 + margin, 0.25),
+  c.spec = BoundarySpec<2>(BoxFaces<2>::with_axes(Vec<2>(0, 0), Vec<2>(1 + margin, 0.25),
                                                   {FaceKind::open, FaceKind::periodic}));
   InflowSpec<2> in;
   in.lattice = lattice.geometry;
@@ -251,7 +251,7 @@ TEST(SimulationOpen, ChannelWithDeparturesRestartsFromAFileBitForBit) {
   a.sync_point();
   const auto path = std::filesystem::temp_directory_path() / "shockbench_departed_restart.h5";
   SnapshotMetadata<2> md;
-  md.box = c.spec.walls.box;
+  md.box = c.spec.box_faces.box;
   record_run_state(a, md);
   const auto departed = a.departed();
   write_snapshot(path, a.particles(), a.n_real(), md, std::span(departed));

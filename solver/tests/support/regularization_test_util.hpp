@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <random>
 
-#include <shockbench/solver/boundaries/wall_spec.hpp>
+#include <shockbench/solver/boundaries/box_faces.hpp>
 #include <shockbench/solver/core/particle_set.hpp>
 #include <shockbench/solver/levels/levels.hpp>
 #include <shockbench/solver/regularization/level_nodes.hpp>
@@ -16,10 +16,10 @@ namespace shockbench::solver::test {
 
 // A unit-length box on every axis (length `length`), every face of one kind.
 template <int Dim>
-WallSpec<Dim> uniform_domain(FaceKind kind, double length = 1.0) {
+BoxFaces<Dim> uniform_domain(FaceKind kind, double length = 1.0) {
   std::array<FaceKind, Dim> kinds;
   kinds.fill(kind);
-  return WallSpec<Dim>::with_axes(Vec<Dim>::Zero(), Vec<Dim>::Constant(length), kinds);
+  return BoxFaces<Dim>::with_axes(Vec<Dim>::Zero(), Vec<Dim>::Constant(length), kinds);
 }
 
 // Particles on the nodes: m = rho V, h from the level, ids 0, 1, ..., fields zero.
@@ -44,7 +44,7 @@ ParticleSet<Dim> particles_on_nodes(const LevelNodes<Dim>& nodes, const LevelHie
 // other faces), and gives it random m (factor in [0.5, 2]), v (each component in [-1, 1] plus
 // `drift`), u in [0.1, 2] and alpha in [0, 1].
 template <int Dim>
-void perturb(ParticleSet<Dim>& p, const WallSpec<Dim>& domain, double eta, double amplitude,
+void perturb(ParticleSet<Dim>& p, const BoxFaces<Dim>& domain, double eta, double amplitude,
              std::uint32_t seed, const Vec<Dim>& drift = Vec<Dim>::Zero()) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);

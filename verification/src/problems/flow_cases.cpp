@@ -96,12 +96,12 @@ FlowSetup flow_setup(ParameterSet& p, const sv::Scheme& scheme,
   out.initial.gamma = g.gamma;
   out.initial.lattices = {lattice.geometry};
 
-  sv::WallSpec<2> walls =
-      sv::WallSpec<2>::with_axes(lo, hi, {sv::FaceKind::open, sv::FaceKind::open});
+  sv::BoxFaces<2> walls =
+      sv::BoxFaces<2>::with_axes(lo, hi, {sv::FaceKind::open, sv::FaceKind::open});
   if (!wedge) walls.faces[1][1] = sv::FaceKind::wall;  // the tunnel's roof
   out.initial.boundary = walls;
   sv::BoundarySpec<2>& b = out.boundary;
-  b.walls = walls;
+  b.box_faces = walls;
   sv::InflowSpec<2> in;
   in.lattice = lattice.geometry;
   in.axis = 0;

@@ -36,7 +36,7 @@ sv::SnapshotMetadata<Dim> metadata(const PreparedCase<Dim>& prepared,
   m.dt = sim.state().dt_next;
   m.next_output_index = next_output;
   m.run_state = {{"DtLast", sim.state().dt_last}};
-  m.box = sim.boundary().box;
+  m.box = sim.box_faces().box;
   m.code_version = code_version();
   m.git_commit = git_commit();
   m.build_flags = build_flags();
@@ -247,7 +247,7 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
       // mostly tangential stream) keep the box: extended, the scatter bled the tangential
       // stream's mass out through them (p2 8% low). Upper faces only: nodes are laid from
       // box.lo, which must not move.
-      sv::WallSpec<Dim> domain = sim.boundary();
+      sv::BoxFaces<Dim> domain = sim.box_faces();
       if (prepared.boundary.inflow) {
         const auto& plan = *prepared.regularization;
         const double coarse = plan.levels.h0 / plan.levels.eta;
@@ -333,7 +333,7 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
     run["steps"] = sim.state().step;
     run["particle_steps"] = particle_steps;
     run["final_particles"] = sim.n_real();
-    if (sim.boundaries().open()) {
+    if (sim.boundary_spec().open()) {
       const auto f = sim.net_flux();
       run["open_boundaries"] = {{"joined", sim.particles_joined()},
                                 {"removed", sim.particles_removed()},

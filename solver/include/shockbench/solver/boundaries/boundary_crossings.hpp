@@ -6,7 +6,7 @@
 
 #include <cstddef>
 
-#include <shockbench/solver/boundaries/wall_spec.hpp>
+#include <shockbench/solver/boundaries/box_faces.hpp>
 #include <shockbench/solver/core/box.hpp>
 #include <shockbench/solver/core/particle_set.hpp>
 
@@ -23,6 +23,6 @@ std::size_t wrap_periodic(ParticleSet<Dim>& particles, std::size_t n_real, const
 // still outside after one reflection (it moved more than a box length in one step).
 template <int Dim>
 std::size_t reflect_at_walls(ParticleSet<Dim>& particles, std::size_t n_real,
-                             const WallSpec<Dim>& spec);
+                             const BoxFaces<Dim>& spec);
 
 }  // namespace shockbench::solver

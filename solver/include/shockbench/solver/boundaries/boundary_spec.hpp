@@ -1,13 +1,13 @@
 #pragma once
 // Everything a Simulation needs to know about its boundaries: the box faces (periodic, wall or
-// open, wall_spec.hpp), and on open faces a supersonic inflow (inflow.hpp) or outflow
+// open, box_faces.hpp), and on open faces a supersonic inflow (inflow.hpp) or outflow
 // (outflow.hpp); solid bodies as polygons (body.hpp, 2D only) with slip walls by mirror ghosts;
 // and the Woodward-Colella corner switch (corner_fix.hpp) at given convex corners.
 //
-// A WallSpec converts to a BoundarySpec with no inflow, outflow or body: such a run takes the
+// A BoxFaces converts to a BoundarySpec with no inflow, outflow or body: such a run takes the
 // same code path, and gives the same results, as before open boundaries existed.
 //
-// The face of the inflow and of each outflow must be `open` in `walls` (an open face without
+// The face of the inflow and of each outflow must be `open` in `box_faces` (an open face without
 // either lets particles leave unnoticed: the conservation balance then shows it). A face that a
 // body replaces (the floor of the wind tunnel) is open too.
 
@@ -15,10 +15,10 @@
 #include <vector>
 
 #include <shockbench/solver/boundaries/body.hpp>
+#include <shockbench/solver/boundaries/box_faces.hpp>
 #include <shockbench/solver/boundaries/corner_fix.hpp>
 #include <shockbench/solver/boundaries/inflow.hpp>
 #include <shockbench/solver/boundaries/outflow.hpp>
-#include <shockbench/solver/boundaries/wall_spec.hpp>
 
 namespace shockbench::solver {
 
@@ -31,21 +31,21 @@ struct CornerSwitch {
 
 template <int Dim>
 struct BoundarySpec {
-  WallSpec<Dim> walls;
+  BoxFaces<Dim> box_faces;
   std::optional<InflowSpec<Dim>> inflow;  // at most one inflow face
   std::vector<OutflowSpec<Dim>> outflows;
   std::vector<Body> bodies;  // 2D only
   CornerSwitch<Dim> corner_fix;
 
   BoundarySpec() = default;
-  BoundarySpec(WallSpec<Dim> box_walls) : walls(std::move(box_walls)) {}  // NOLINT: implicit
+  BoundarySpec(BoxFaces<Dim> faces) : box_faces(std::move(faces)) {}  // NOLINT: implicit
 
   // Particles enter or leave: the particle count changes and the balance counts fluxes.
   bool open() const { return inflow.has_value() || !outflows.empty(); }
   // Anything beyond the box faces (then the boundary blocks of inflow.hpp are made).
   bool extended() const { return open() || !bodies.empty(); }
 
-  // Throws std::invalid_argument naming the problem: walls invalid, an inflow or outflow face
+  // Throws std::invalid_argument naming the problem: box_faces invalid, an inflow or outflow face
   // that is not open, bodies in a dimension other than 2, an invalid body, or the corner switch
   // on without corners or with a reference entropy that is not finite and > 0.
   void validate() const;

@@ -29,7 +29,7 @@
 #include <span>
 #include <vector>
 
-#include <shockbench/solver/boundaries/wall_spec.hpp>
+#include <shockbench/solver/boundaries/box_faces.hpp>
 #include <shockbench/solver/core/particle_set.hpp>
 
 namespace shockbench::solver {
@@ -55,7 +55,7 @@ class WallGhosts {
   // faces is shorter than 2 * reach (double reflections across opposite walls are not made), or
   // if a real particle lies outside a wall face (call reflect_at_walls first; the message names
   // it).
-  std::size_t make(ParticleSet<Dim>& particles, std::size_t n_real, const WallSpec<Dim>& spec,
+  std::size_t make(ParticleSet<Dim>& particles, std::size_t n_real, const BoxFaces<Dim>& spec,
                    double reach);
 
   // Refreshes every field of every ghost from its parent: positions mirrored, normal components

@@ -130,7 +130,7 @@ template <int Dim>
 struct PairBuffer {
   enum Field : int {
     r2 = Dim,
-    vx,
+    v_dot_x,
     h,
     h_inv,
     grad_norm,
@@ -166,7 +166,7 @@ struct PairBuffer {
     const std::size_t end = (n + kLanes - 1) / kLanes * kLanes;
     for (std::size_t k = n; k < end; ++k) {
       field(r2)[k] = r2_far;
-      field(vx)[k] = 0.0;
+      field(v_dot_x)[k] = 0.0;
       field(m)[k] = 0.0;
       field(c)[k] = 0.0;
     }
@@ -187,7 +187,7 @@ struct PairColumns {
   double* column(int f) const { return base + static_cast<std::size_t>(f) * F::kStride; }
   double* dx(int d) const { return column(d < Dim ? d : 0); }
   double* r2() const { return column(F::r2); }
-  double* vx() const { return column(F::vx); }
+  double* v_dot_x() const { return column(F::v_dot_x); }
   double* h() const { return column(F::h); }
 
   // Collects the candidates of particle a that interact with it (|x_ab| < support max(h_a,
@@ -220,7 +220,7 @@ struct PairColumns {
       double* const slot = col + n;
       for (int d = 0; d < Dim; ++d) slot[d * S] = x_ab[d];
       slot[F::r2 * S] = r2_ab;
-      slot[F::vx * S] = (a.v - b.v).dot(x_ab);
+      slot[F::v_dot_x * S] = (a.v - b.v).dot(x_ab);
       slot[F::h * S] = b.side.h;
       slot[F::h_inv * S] = b.side.h_inv;
       slot[F::grad_norm * S] = b.side.grad_norm;
@@ -291,11 +291,12 @@ void force_gather(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourList
         const double* d1 = col.dx(1);
         const double* d2 = col.dx(2);
         const double* r2s = col.r2();
-        const double* vxs = col.vx();
+        const double* v_dot_xs = col.v_dot_x();
 #pragma omp simd reduction(+ : a0, a1, a2, du_dt) reduction(max : v_max)
         for (std::size_t k = 0; k < n; ++k) {
           const PairSide sb = col.template side<Form::conduction>(k);
-          const PairScalars s = pair_interaction<K, Form>(sa, sb, r2s[k], vxs[k], coefficients);
+          const PairScalars s =
+              pair_interaction<K, Form>(sa, sb, r2s[k], v_dot_xs[k], coefficients);
           a0 -= s.radial * d0[k];
           if constexpr (Dim > 1) a1 -= s.radial * d1[k];
           if constexpr (Dim > 2) a2 -= s.radial * d2[k];
@@ -350,19 +351,20 @@ void force_symmetric(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourL
           a, std::span<const std::uint32_t>(upper + first, std::min(F::kChunk, n_upper - first)),
           src, separation, support2);
       const std::size_t n = buffer.pad(n_pairs, 4.0 * support2 * a.side.h * a.side.h);
-      // The pair results of j's side go back into the buffer (radial into r2, du_b into vx,
+      // The pair results of j's side go back into the buffer (radial into r2, du_b into v_dot_x,
       // v_sig into h: each slot is read before it is written).
       const double* d0 = col.dx(0);
       const double* d1 = col.dx(1);
       const double* d2 = col.dx(2);
       double* const r2s = col.r2();
-      double* const vxs = col.vx();
+      double* const v_dot_xs = col.v_dot_x();
       double* const hs = col.h();
       const std::uint32_t* const js = col.partner;
 #pragma omp simd reduction(+ : a0, a1, a2, du_dt) reduction(max : v_max)
       for (std::size_t k = 0; k < n; ++k) {
         const PairSide sb = col.template side<Form::conduction>(k);
-        const PairBoth s = pair_interaction_both<K, Form>(sa, sb, r2s[k], vxs[k], coefficients);
+        const PairBoth s =
+            pair_interaction_both<K, Form>(sa, sb, r2s[k], v_dot_xs[k], coefficients);
         const double radial_a = sb.m * s.radial;
         a0 -= radial_a * d0[k];
         if constexpr (Dim > 1) a1 -= radial_a * d1[k];
@@ -370,7 +372,7 @@ void force_symmetric(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourL
         du_dt += sb.m * s.du_a;
         v_max = std::max(v_max, s.v_sig);
         r2s[k] = sa.m * s.radial;
-        vxs[k] = sa.m * s.du_b;
+        v_dot_xs[k] = sa.m * s.du_b;
         hs[k] = s.v_sig;
       }
       for (std::size_t k = 0; k < n_pairs; ++k) {
@@ -381,7 +383,7 @@ void force_symmetric(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourL
         if constexpr (Dim > 1) x_ab[1] = d1[k];
         if constexpr (Dim > 2) x_ab[2] = d2[k];
         p.a[j] += r2s[k] * x_ab;
-        p.dudt[j] += vxs[k];
+        p.dudt[j] += v_dot_xs[k];
         v_sig[j] = std::max(v_sig[j], hs[k]);
       }
     }

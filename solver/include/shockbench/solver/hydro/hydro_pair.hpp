@@ -79,7 +79,7 @@ struct PairCore {
 };
 
 template <typename K, typename Form>
-inline PairCore pair_core(const PairSide& a, const PairSide& b, double r2, double vx,
+inline PairCore pair_core(const PairSide& a, const PairSide& b, double r2, double v_dot_x,
                           const PairCoefficients& c) {
   PairCore out;
   const double r = std::sqrt(r2);
@@ -98,12 +98,12 @@ inline PairCore pair_core(const PairSide& a, const PairSide& b, double r2, doubl
     out.dW_b = b.grad_norm * K::df(r * b.h_inv);
     out.dW_bar = 0.5 * (out.dW_a + out.dW_b);
   }
-  out.w = vx * out.r_inv;
+  out.w = v_dot_x * out.r_inv;
   const double rho_bar = 0.5 * (a.rho + b.rho);
   const double s_bar = 0.5 * (a.visc_scale + b.visc_scale);
   double pi;
   if constexpr (Form::viscosity == ViscosityForm::alpha_beta) {
-    pi = alpha_beta_viscosity(vx, r2, 0.5 * (a.h + b.h), 0.5 * (a.c + b.c), rho_bar, c.alpha,
+    pi = alpha_beta_viscosity(v_dot_x, r2, 0.5 * (a.h + b.h), 0.5 * (a.c + b.c), rho_bar, c.alpha,
                               c.beta, c.epsilon);
   } else {
     pi = signal_velocity_viscosity(out.w, a.c, b.c, rho_bar, c.alpha, c.beta);
@@ -132,11 +132,11 @@ inline double pair_work(const PairSide& a, const PairCore& k, double dW_own) {
 }
 
 // The pair interaction in scalars only (so a loop over neighbours can be vectorised): r2 =
-// |x_ab|^2 > 0 and vx = v_ab . x_ab, with x_ab = x_a - x_b and v_ab = v_a - v_b.
+// |x_ab|^2 > 0 and v_dot_x = v_ab . x_ab, with x_ab = x_a - x_b and v_ab = v_a - v_b.
 template <typename K, typename Form>
-inline PairScalars pair_interaction(const PairSide& a, const PairSide& b, double r2, double vx,
+inline PairScalars pair_interaction(const PairSide& a, const PairSide& b, double r2, double v_dot_x,
                                     const PairCoefficients& c) {
-  const PairCore k = pair_core<K, Form>(a, b, r2, vx, c);
+  const PairCore k = pair_core<K, Form>(a, b, r2, v_dot_x, c);
   const double force = pair_force<Form>(a, b, k);
   double du = b.m * pair_work<Form>(a, k, k.dW_a) * k.w;
   if constexpr (Form::conduction) {
@@ -158,9 +158,9 @@ struct PairBoth {
 };
 
 template <typename K, typename Form>
-inline PairBoth pair_interaction_both(const PairSide& a, const PairSide& b, double r2, double vx,
-                                      const PairCoefficients& c) {
-  const PairCore k = pair_core<K, Form>(a, b, r2, vx, c);
+inline PairBoth pair_interaction_both(const PairSide& a, const PairSide& b, double r2,
+                                      double v_dot_x, const PairCoefficients& c) {
+  const PairCore k = pair_core<K, Form>(a, b, r2, v_dot_x, c);
   PairBoth out;
   out.radial = pair_force<Form>(a, b, k) * k.r_inv;
   out.du_a = pair_work<Form>(a, k, k.dW_a) * k.w;

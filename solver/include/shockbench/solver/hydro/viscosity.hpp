@@ -14,11 +14,11 @@
 namespace shockbench::solver {
 
 // Monaghan 1992: Pi = (-alpha c_bar mu + beta mu^2)/rho_bar, mu = h_bar v_ij.x_ij/(r^2 + eps
-// h_bar^2) for v_ij.x_ij < 0, else 0. vx = v_ij . x_ij (not normalised), r2 = |x_ij|^2.
-inline double alpha_beta_viscosity(double vx, double r2, double h_bar, double c_bar, double rho_bar,
-                                   double alpha, double beta, double epsilon) {
-  if (!(vx < 0.0)) return 0.0;
-  const double mu = h_bar * vx / (r2 + epsilon * h_bar * h_bar);
+// h_bar^2) for v_ij.x_ij < 0, else 0. v_dot_x = v_ij . x_ij (not normalised), r2 = |x_ij|^2.
+inline double alpha_beta_viscosity(double v_dot_x, double r2, double h_bar, double c_bar,
+                                   double rho_bar, double alpha, double beta, double epsilon) {
+  if (!(v_dot_x < 0.0)) return 0.0;
+  const double mu = h_bar * v_dot_x / (r2 + epsilon * h_bar * h_bar);
   return (-alpha * c_bar * mu + beta * mu * mu) / rho_bar;
 }
 

@@ -21,8 +21,8 @@
 #include <string_view>
 #include <vector>
 
+#include <shockbench/solver/boundaries/box_faces.hpp>
 #include <shockbench/solver/boundaries/box_walls.hpp>
-#include <shockbench/solver/boundaries/wall_spec.hpp>
 #include <shockbench/solver/core/vector.hpp>
 
 namespace shockbench::solver {
@@ -54,7 +54,7 @@ struct NodePairs {
 template <int Dim>
 NodePairs find_node_pairs(std::span<const Vec<Dim>> x, std::span<const double> reach,
                           std::span<const Vec<Dim>> nodes, std::span<const double> node_reach,
-                          const WallSpec<Dim>& domain, bool mirror_walls, NodeSearch search);
+                          const BoxFaces<Dim>& domain, bool mirror_walls, NodeSearch search);
 
 // The same pairs keyed the other way round (rows = n_columns), each row sorted by (index,
 // pattern). Throws std::invalid_argument if an index is >= n_columns.

@@ -5,7 +5,7 @@
 // grading), the level lattices, transfers the particles (regularize.hpp) and hands the new set to
 // Simulation::remap(). It lives beside the Simulation, not inside it: a run loop calls
 //
-//   Simulation sim(...);  Regularizer reg(plan, sim.boundary());
+//   Simulation sim(...);  Regularizer reg(plan, sim.box_faces());
 //   reg.start(sim);                        (plan.start: the initial state onto the lattice)
 //   loop: sim.step(t);  reg.after_step(sim);
 //
@@ -83,7 +83,7 @@ class Regularizer {
  public:
   // domain: the simulation's box and faces (the lattice fills domain.box). inside_body: no node
   // is made where it is true (empty: no body). Throws std::invalid_argument for a bad plan.
-  Regularizer(RegularizationPlan<Dim> plan, const WallSpec<Dim>& domain,
+  Regularizer(RegularizationPlan<Dim> plan, const BoxFaces<Dim>& domain,
               BodyPredicate<Dim> inside_body = {});
 
   // Puts the current state onto the lattice by plan.start (with the level field refined from it
@@ -111,7 +111,7 @@ class Regularizer {
   void remember_lattice(const ParticleSet<Dim>& particles);
 
   RegularizationPlan<Dim> plan_;
-  WallSpec<Dim> domain_;
+  BoxFaces<Dim> domain_;
   BodyPredicate<Dim> inside_body_;
   LevelGrid<Dim> grid_;
   LatticeRecord<Dim> record_;

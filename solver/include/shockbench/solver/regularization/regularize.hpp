@@ -76,7 +76,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include <shockbench/solver/boundaries/wall_spec.hpp>
+#include <shockbench/solver/boundaries/box_faces.hpp>
 #include <shockbench/solver/core/particle_set.hpp>
 #include <shockbench/solver/kernels/kernel_type.hpp>
 #include <shockbench/solver/levels/levels.hpp>
@@ -150,7 +150,7 @@ struct Regularized {
 template <int Dim>
 Regularized<Dim> regularize(const ParticleSet<Dim>& old, std::size_t n_real,
                             const LevelNodes<Dim>& nodes, const LevelHierarchy& levels,
-                            const WallSpec<Dim>& domain, const RegularizationOptions& options,
+                            const BoxFaces<Dim>& domain, const RegularizationOptions& options,
                             std::int64_t first_id);
 
 }  // namespace shockbench::solver

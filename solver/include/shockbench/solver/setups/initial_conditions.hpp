@@ -11,7 +11,7 @@
 
 #include <vector>
 
-#include <shockbench/solver/boundaries/wall_spec.hpp>
+#include <shockbench/solver/boundaries/box_faces.hpp>
 #include <shockbench/solver/core/particle_set.hpp>
 #include <shockbench/solver/kernels/kernel.hpp>
 #include <shockbench/solver/setups/lattice.hpp>
@@ -21,7 +21,7 @@ namespace shockbench::solver {
 template <int Dim>
 struct InitialConditions {
   ParticleSet<Dim> particles;
-  WallSpec<Dim> boundary;                      // the box and what each face is
+  BoxFaces<Dim> boundary;                      // the box and what each face is
   double gamma = 1.4;                          // adiabatic index the state was set with
   std::vector<LatticeGeometry<Dim>> lattices;  // regions filled, with their actual spacings
 };

@@ -48,9 +48,9 @@
 #include <vector>
 
 #include <shockbench/solver/boundaries/boundary_spec.hpp>
+#include <shockbench/solver/boundaries/box_faces.hpp>
 #include <shockbench/solver/boundaries/box_walls.hpp>
 #include <shockbench/solver/boundaries/polygon_walls.hpp>
-#include <shockbench/solver/boundaries/wall_spec.hpp>
 #include <shockbench/solver/core/particle_set.hpp>
 #include <shockbench/solver/core/scheme.hpp>
 #include <shockbench/solver/hydro/density.hpp>
@@ -66,9 +66,9 @@ struct SimulationOptions {
   Integrator integrator = Integrator::leapfrog_kdk;
   double skin = 0.15;    // relative Verlet skin of the neighbour lists
   double dt_max = 1e30;  // cap on the time step (e.g. output spacing / 2)
-  // Outflow removals wait for a rebuild the lists need anyway (transfer() in simulation.cpp).
-  // Off: every particle beyond an exit plane is removed at the start of the next step. Runs
-  // that regularize turn it off: with waiting particles transferred onto the lattice the
+  // Outflow removals wait for a rebuild the lists need anyway (exchange_open_boundaries() in
+  // simulation.cpp). Off: every particle beyond an exit plane is removed at the start of the next
+  // step. Runs that regularize turn it off: with waiting particles transferred onto the lattice the
   // wedge's plateau under rsph came out -2.7% instead of -0.5% (resolution 50; not explained).
   // A case can turn it off (Run: defer_removals); the wedge's case file does, and says why.
   bool defer_removals = true;
@@ -137,8 +137,8 @@ class Simulation {
   const RunState& state() const { return state_; }
   double time() const { return state_.time; }
   const Scheme& scheme() const { return scheme_; }
-  const WallSpec<Dim>& boundary() const { return spec_.walls; }
-  const BoundarySpec<Dim>& boundaries() const { return spec_; }
+  const BoxFaces<Dim>& box_faces() const { return spec_.box_faces; }
+  const BoundarySpec<Dim>& boundary_spec() const { return spec_; }
   // Net flux F_in - F_out through the open faces so far (zero without open faces).
   ConservedTotals<Dim> net_flux() const;
   std::size_t particles_joined() const { return joined_; }
@@ -172,7 +172,7 @@ class Simulation {
   void kick_drift_kick(double dt, StepReport& report);
   void predictor_corrector(double dt, StepReport& report);
   void track_conservation();
-  void transfer(StepReport& report);
+  void exchange_open_boundaries(StepReport& report);
   void make_boundary_blocks(StepReport& report);
   void update_boundary_blocks();
   bool blocks_in_place() const;
@@ -205,8 +205,8 @@ class Simulation {
   std::vector<double> h_at_build_, reach_;
   bool force_rebuild_ = true;
   // The lists' drift at the last evaluation (CellList::Drift; 0 and infinity right after a
-  // rebuild) and its growth since the one before: transfer() predicts from them whether the
-  // next evaluation rebuilds.
+  // rebuild) and its growth since the one before: exchange_open_boundaries() predicts from them
+  // whether the next evaluation rebuilds.
   double drift_spread_ = 0.0, drift_growth_ = 0.0;
   double drift_anchored_ = 0.0, drift_anchored_growth_ = 0.0;
   double drift_slack_ = std::numeric_limits<double>::infinity();

@@ -16,7 +16,7 @@ FaceKind parse_face_kind(std::string_view name);
 std::string_view to_string(FaceKind kind);
 
 template <int Dim>
-struct WallSpec {
+struct BoxFaces {
   // Face positions: box.lo[k] and box.hi[k]. box.periodic[k] must be true exactly when both
   // faces of axis k are periodic.
   Box<Dim> box;
@@ -39,7 +39,7 @@ struct WallSpec {
   void validate() const;
 
   // Both faces of axis k of kind per_axis[k]; box.periodic set to match.
-  static WallSpec with_axes(const Vec<Dim>& lo, const Vec<Dim>& hi,
+  static BoxFaces with_axes(const Vec<Dim>& lo, const Vec<Dim>& hi,
                             const std::array<FaceKind, Dim>& per_axis);
 };
 

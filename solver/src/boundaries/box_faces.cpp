@@ -1,7 +1,7 @@
 #include <stdexcept>
 #include <string>
 
-#include <shockbench/solver/boundaries/wall_spec.hpp>
+#include <shockbench/solver/boundaries/box_faces.hpp>
 
 namespace shockbench::solver {
 
@@ -26,7 +26,7 @@ std::string_view to_string(FaceKind kind) {
 }
 
 template <int Dim>
-bool WallSpec<Dim>::has_walls() const {
+bool BoxFaces<Dim>::has_walls() const {
   for (int k = 0; k < Dim; ++k) {
     if (is_wall(k, 0) || is_wall(k, 1)) return true;
   }
@@ -34,28 +34,28 @@ bool WallSpec<Dim>::has_walls() const {
 }
 
 template <int Dim>
-void WallSpec<Dim>::validate() const {
+void BoxFaces<Dim>::validate() const {
   for (int k = 0; k < Dim; ++k) {
     const std::string axis = "axis " + std::to_string(k);
     if (!(box.hi[k] > box.lo[k])) {
-      throw std::invalid_argument("WallSpec.box: hi must exceed lo on " + axis);
+      throw std::invalid_argument("BoxFaces.box: hi must exceed lo on " + axis);
     }
     const bool lo_periodic = faces[k][0] == FaceKind::periodic;
     const bool hi_periodic = faces[k][1] == FaceKind::periodic;
     if (lo_periodic != hi_periodic) {
-      throw std::invalid_argument("WallSpec.faces: " + axis
+      throw std::invalid_argument("BoxFaces.faces: " + axis
                                   + " must be periodic at both faces or at neither");
     }
     if (box.periodic[k] != lo_periodic) {
-      throw std::invalid_argument("WallSpec.box.periodic disagrees with WallSpec.faces on " + axis);
+      throw std::invalid_argument("BoxFaces.box.periodic disagrees with BoxFaces.faces on " + axis);
     }
   }
 }
 
 template <int Dim>
-WallSpec<Dim> WallSpec<Dim>::with_axes(const Vec<Dim>& lo, const Vec<Dim>& hi,
+BoxFaces<Dim> BoxFaces<Dim>::with_axes(const Vec<Dim>& lo, const Vec<Dim>& hi,
                                        const std::array<FaceKind, Dim>& per_axis) {
-  WallSpec spec;
+  BoxFaces spec;
   spec.box.lo = lo;
   spec.box.hi = hi;
   for (int k = 0; k < Dim; ++k) {
@@ -66,8 +66,8 @@ WallSpec<Dim> WallSpec<Dim>::with_axes(const Vec<Dim>& lo, const Vec<Dim>& hi,
   return spec;
 }
 
-template struct WallSpec<1>;
-template struct WallSpec<2>;
-template struct WallSpec<3>;
+template struct BoxFaces<1>;
+template struct BoxFaces<2>;
+template struct BoxFaces<3>;
 
 }  // namespace shockbench::solver
