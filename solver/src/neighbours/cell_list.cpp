@@ -144,6 +144,18 @@ void CellList<Dim>::make_stencil() {
 
 template <int Dim>
 void CellList<Dim>::build(const ParticleSet<Dim>& particles, const Box<Dim>& box) {
+  check_input(particles, box);
+  box_ = box;
+  n_ = 0;  // until the build succeeds: a rejected build leaves empty lists
+  summarise_chunks(particles);
+  const Extent extent = combine_chunks(particles.size());
+  size_grid(extent, particles.size());
+  scatter_by_cell(count_cells(particles));
+  copy_rows(particles);
+}
+
+template <int Dim>
+void CellList<Dim>::check_input(const ParticleSet<Dim>& particles, const Box<Dim>& box) const {
   const std::size_t n = particles.size();
   if (particles.h.size() != n) {
     throw std::invalid_argument("CellList::build: particles.h must have one entry per particle");
@@ -152,26 +164,27 @@ void CellList<Dim>::build(const ParticleSet<Dim>& particles, const Box<Dim>& box
     throw std::invalid_argument("CellList::build: at most 2^32 - 65 particles, got "
                                 + std::to_string(n));
   }
-  box_ = box;
-  n_ = 0;  // until the build succeeds: a rejected build leaves empty lists
   for (int k = 0; k < Dim; ++k) {
     if (box.periodic[k] && !(box.hi[k] - box.lo[k] > 0.0 && std::isfinite(box.hi[k] - box.lo[k]))) {
       throw std::invalid_argument(std::string("CellList::build: periodic direction ") + axis_name(k)
                                   + " needs hi > lo, got length " + number(box.hi[k] - box.lo[k]));
     }
   }
+}
 
-  // Bounding box, largest h, validity, sums of h and h^Dim: per fixed chunk of particles, then
-  // combined in chunk order, so that the sums do not depend on the number of threads.
+// Bounding box, largest h, validity, sums of h and h^Dim: per fixed chunk of particles, then
+// combined in chunk order (combine_chunks), so that the sums do not depend on the number of
+// threads.
+template <int Dim>
+void CellList<Dim>::summarise_chunks(const ParticleSet<Dim>& particles) {
+  const std::size_t n = particles.size();
   const auto& x = particles.x;
   const auto& h = particles.h;
-  const std::ptrdiff_t sn = static_cast<std::ptrdiff_t>(n);
-  constexpr std::size_t kStride = 2 * Dim + 4;  // bmin[Dim], bmax[Dim], hmax, bad, sum, sum_d
   const std::size_t chunks = (n + kSumChunk - 1) / kSumChunk;
-  partial_h_.resize(kStride * chunks);
+  partial_h_.resize(kChunkStride * chunks);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(chunks); ++c) {
-    double* out = partial_h_.data() + kStride * std::size_t(c);
+    double* out = partial_h_.data() + kChunkStride * std::size_t(c);
     std::array<double, Dim> lo_c, hi_c;
     lo_c.fill(std::numeric_limits<double>::infinity());
     hi_c.fill(-std::numeric_limits<double>::infinity());
@@ -198,32 +211,40 @@ void CellList<Dim>::build(const ParticleSet<Dim>& particles, const Box<Dim>& box
     out[2 * Dim + 2] = sum;
     out[2 * Dim + 3] = sum_d;
   }
-  std::array<double, Dim> bmin, bmax;
-  bmin.fill(std::numeric_limits<double>::infinity());
-  bmax.fill(-std::numeric_limits<double>::infinity());
-  double hmax = 0.0, hsum = 0.0, hsum_d = 0.0;
+}
+
+template <int Dim>
+typename CellList<Dim>::Extent CellList<Dim>::combine_chunks(std::size_t n) const {
+  Extent e;
+  e.lo.fill(std::numeric_limits<double>::infinity());
+  e.hi.fill(-std::numeric_limits<double>::infinity());
   bool bad = false;
+  const std::size_t chunks = (n + kSumChunk - 1) / kSumChunk;
   for (std::size_t c = 0; c < chunks; ++c) {
-    const double* in = partial_h_.data() + kStride * c;
+    const double* in = partial_h_.data() + kChunkStride * c;
     for (int k = 0; k < Dim; ++k) {
-      bmin[k] = std::min(bmin[k], in[k]);
-      bmax[k] = std::max(bmax[k], in[Dim + k]);
+      e.lo[k] = std::min(e.lo[k], in[k]);
+      e.hi[k] = std::max(e.hi[k], in[Dim + k]);
     }
-    hmax = std::max(hmax, in[2 * Dim]);
+    e.h_max = std::max(e.h_max, in[2 * Dim]);
     bad = bad || in[2 * Dim + 1] != 0.0;
-    hsum += in[2 * Dim + 2];
-    hsum_d += in[2 * Dim + 3];
+    e.h_sum += in[2 * Dim + 2];
+    e.h_sum_dim += in[2 * Dim + 3];
   }
   if (bad) {
     throw std::invalid_argument(
         "CellList::build: every position and smoothing length must be finite, with h > 0");
   }
+  return e;
+}
 
+template <int Dim>
+void CellList<Dim>::size_grid(const Extent& extent, std::size_t n) {
   const double reach_factor = support_ * (1.0 + skin_);
-  r_max_ = reach_factor * hmax;
+  r_max_ = reach_factor * extent.h_max;
   for (int k = 0; k < Dim; ++k) {
-    const double length = box.hi[k] - box.lo[k];
-    if (box.periodic[k] && !(length > 2.0 * r_max_)) {
+    const double length = box_.hi[k] - box_.lo[k];
+    if (box_.periodic[k] && !(length > 2.0 * r_max_)) {
       throw std::invalid_argument(
           std::string("CellList::build: periodic direction ") + axis_name(k) + " has length "
           + number(length)
@@ -234,12 +255,12 @@ void CellList<Dim>::build(const ParticleSet<Dim>& particles, const Box<Dim>& box
   n_ = n;
   std::array<double, Dim> lo{}, hi{};
   for (int k = 0; k < Dim; ++k) {
-    lo[k] = n > 0 ? bmin[k] : 0.0;
-    hi[k] = n > 0 ? bmax[k] : 0.0;
+    lo[k] = n > 0 ? extent.lo[k] : 0.0;
+    hi[k] = n > 0 ? extent.hi[k] : 0.0;
   }
   // Cells of the largest radius for a narrow spread of h; otherwise of the mean radius (at least
   // half the largest, so the stencil stays within 5 cells a side) with cell-pair pruning.
-  const double r_mean = n > 0 ? reach_factor * hsum / double(n) : 0.0;
+  const double r_mean = n > 0 ? reach_factor * extent.h_sum / double(n) : 0.0;
   const double r_cell = r_mean >= 0.75 * r_max_ ? r_max_ : std::max(r_mean, 0.5 * r_max_);
   make_grid(lo, hi, n > 0 ? r_cell : 1.0);
   make_stencil();
@@ -248,11 +269,18 @@ void CellList<Dim>::build(const ParticleSet<Dim>& particles, const Box<Dim>& box
   for (int k = 0; k < Dim; ++k) volume *= cells_[k] * cell_size_[k];
   const double ball = Dim == 1 ? 2.0 : (Dim == 2 ? std::numbers::pi : 4.0 / 3.0 * std::numbers::pi);
   const double expected =
-      1.2 * double(n) / volume * ball * std::pow(reach_factor, Dim) * hsum_d + double(n);
+      1.2 * double(n) / volume * ball * std::pow(reach_factor, Dim) * extent.h_sum_dim + double(n);
   pairs_estimate_ = static_cast<std::size_t>(std::min(expected, double(n) * double(n)));
+}
 
-  // Counting sort by cell (serial, stable). Also: is the input already in cell order, and how
-  // many runs of consecutive particles in one cell does it have.
+// Counting sort by cell (serial, stable), first pass: the cell of each particle, the count of
+// each cell turned into its start by a prefix sum, and the number of runs of consecutive
+// particles in one cell (returned).
+template <int Dim>
+std::size_t CellList<Dim>::count_cells(const ParticleSet<Dim>& particles) {
+  const auto& x = particles.x;
+  const std::size_t n = particles.size();
+  const std::ptrdiff_t sn = static_cast<std::ptrdiff_t>(n);
   cell_of_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < sn; ++i) cell_of_[std::size_t(i)] = cell_index(x[std::size_t(i)]);
@@ -263,6 +291,14 @@ void CellList<Dim>::build(const ParticleSet<Dim>& particles, const Box<Dim>& box
     runs += (i == 0 || cell_of_[i] != cell_of_[i - 1]) ? 1 : 0;
   }
   for (std::size_t c = 0; c < cell_count_; ++c) cell_start_[c + 1] += cell_start_[c];
+  return runs;
+}
+
+// Counting sort, second pass: each particle to its slot in cell order; also whether the input
+// is already in cell order, and (from the runs) the order neighbours() visits the particles in.
+template <int Dim>
+void CellList<Dim>::scatter_by_cell(std::size_t runs) {
+  const std::size_t n = n_;
   cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
   order_.resize(n);
   position_of_.resize(n);
@@ -283,22 +319,43 @@ void CellList<Dim>::build(const ParticleSet<Dim>& particles, const Box<Dim>& box
   // more on average, e.g. sorted by cell a while ago): a gather per run is then cheaper than
   // copying the rows into order (measured: not so for the runs of ~2.4 of a 3D lattice order).
   input_order_ = sorted_ || 4 * runs <= n;
+}
 
-  // Per cell, in cell order: float copies (position relative to the cell corner, interaction
-  // radius^2, index) and the cell's largest radius^2; per particle: the state at this build.
+// Per cell, in cell order: float copies (position relative to the cell corner, interaction
+// radius^2, index) and the cell's largest radius^2; per particle: the state at this build.
+template <int Dim>
+void CellList<Dim>::copy_rows(const ParticleSet<Dim>& particles) {
+  const std::size_t n = n_;
   for (int d = 0; d < Dim; ++d) rel_[d].resize(n + kPad);
   r2_.resize(n + kPad);
   id_.resize(n + kPad);
   cell_r2_.resize(cell_count_);
   x0_.resize(n);
   h0_.resize(n);
-  if (!sorted_) {  // copied in input order (streaming); sorted input: in the cell loop below
+  if (!sorted_) {  // copied in input order (streaming); sorted input: in the cell loop
+    const auto& x = particles.x;
+    const auto& h = particles.h;
+    const std::ptrdiff_t sn = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < sn; ++i) {
       x0_[std::size_t(i)] = x[std::size_t(i)];
       h0_[std::size_t(i)] = h[std::size_t(i)];
     }
   }
+  copy_cells(particles);
+  for (std::size_t k = n; k < n + kPad; ++k) {
+    for (int d = 0; d < Dim; ++d) rel_[d][k] = 0.0f;
+    r2_[k] = 0.0f;
+    id_[k] = 0;
+  }
+}
+
+template <int Dim>
+void CellList<Dim>::copy_cells(const ParticleSet<Dim>& particles) {
+  const auto& x = particles.x;
+  const auto& h = particles.h;
+  const std::size_t n = n_;
+  const double reach_factor = support_ * (1.0 + skin_);
   // How far ahead the cell loop prefetches the particles it reads (scattered in memory unless
   // the input is sorted by cell).
   constexpr std::uint32_t kAhead = 16;
@@ -332,11 +389,6 @@ void CellList<Dim>::build(const ParticleSet<Dim>& particles, const Box<Dim>& box
       }
     }
     cell_r2_[cell] = m * up;
-  }
-  for (std::size_t k = n; k < n + kPad; ++k) {
-    for (int d = 0; d < Dim; ++d) rel_[d][k] = 0.0f;
-    r2_[k] = 0.0f;
-    id_[k] = 0;
   }
 }
 

@@ -154,6 +154,24 @@ class CellList {
     double dmin2;  // squared distance between the closest points of the two cells
   };
 
+  // What the build measured over the particles (combine_chunks).
+  struct Extent {
+    std::array<double, Dim> lo{}, hi{};                // bounding box of the positions
+    double h_max = 0.0, h_sum = 0.0, h_sum_dim = 0.0;  // largest h, sums of h and h^Dim
+  };
+  // Per chunk of kSumChunk particles: bmin[Dim], bmax[Dim], hmax, bad, sum h, sum h^Dim.
+  static constexpr std::size_t kChunkStride = 2 * Dim + 4;
+
+  // The steps of build(), in order.
+  void check_input(const ParticleSet<Dim>& particles, const Box<Dim>& box) const;
+  void summarise_chunks(const ParticleSet<Dim>& particles);
+  Extent combine_chunks(std::size_t n) const;
+  void size_grid(const Extent& extent, std::size_t n);
+  std::size_t count_cells(const ParticleSet<Dim>& particles);
+  void scatter_by_cell(std::size_t runs);
+  void copy_rows(const ParticleSet<Dim>& particles);
+  void copy_cells(const ParticleSet<Dim>& particles);
+
   std::array<int, Dim> cell_coords(const Vec<Dim>& x) const;
   void make_grid(const std::array<double, Dim>& bmin, const std::array<double, Dim>& bmax,
                  double r_typical);
