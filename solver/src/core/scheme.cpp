@@ -1,60 +1,42 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <system_error>
+
+#include "core/enum_names.hpp"
 
 #include <shockbench/solver/core/scheme.hpp>
 
 namespace shockbench::solver {
 namespace {
 
-template <typename Enum, std::size_t N>
-Enum parse_enum(std::string_view what, std::string_view name,
-                const std::array<std::pair<std::string_view, Enum>, N>& table) {
-  std::string allowed;
-  for (const auto& [text, value] : table) {
-    if (text == name) return value;
-    allowed += (allowed.empty() ? "" : ", ") + std::string(text);
-  }
-  throw std::invalid_argument(std::string(what) + " '" + std::string(name)
-                              + "' is unknown (allowed: " + allowed + ")");
-}
-
-constexpr std::array<std::pair<std::string_view, SmoothingMode>, 3> smoothing_names{{
-    {"fixed", SmoothingMode::fixed},
-    {"adaptive", SmoothingMode::adaptive},
-    {"stepwise", SmoothingMode::stepwise},
+constexpr EnumNames<SmoothingMode, 3> smoothing_names{{
+    {SmoothingMode::fixed, "fixed"},
+    {SmoothingMode::adaptive, "adaptive"},
+    {SmoothingMode::stepwise, "stepwise"},
 }};
-constexpr std::array<std::pair<std::string_view, PairKernel>, 3> pair_kernel_names{{
-    {"own", PairKernel::own},
-    {"mean_h", PairKernel::mean_h},
-    {"kernel_average", PairKernel::kernel_average},
+constexpr EnumNames<PairKernel, 3> pair_kernel_names{{
+    {PairKernel::own, "own"},
+    {PairKernel::mean_h, "mean_h"},
+    {PairKernel::kernel_average, "kernel_average"},
 }};
-constexpr std::array<std::pair<std::string_view, MomentumForm>, 2> momentum_names{{
-    {"grad_h", MomentumForm::grad_h},
-    {"monaghan92", MomentumForm::monaghan92},
+constexpr EnumNames<MomentumForm, 2> momentum_names{{
+    {MomentumForm::grad_h, "grad_h"},
+    {MomentumForm::monaghan92, "monaghan92"},
 }};
-constexpr std::array<std::pair<std::string_view, ViscosityForm>, 2> viscosity_names{{
-    {"alpha_beta", ViscosityForm::alpha_beta},
-    {"signal_velocity", ViscosityForm::signal_velocity},
+constexpr EnumNames<ViscosityForm, 2> viscosity_names{{
+    {ViscosityForm::alpha_beta, "alpha_beta"},
+    {ViscosityForm::signal_velocity, "signal_velocity"},
 }};
-constexpr std::array<std::pair<std::string_view, ViscositySwitch>, 4> switch_names{{
-    {"none", ViscositySwitch::none},
-    {"balsara", ViscositySwitch::balsara},
-    {"morris_monaghan", ViscositySwitch::morris_monaghan},
-    {"cullen_dehnen", ViscositySwitch::cullen_dehnen},
+constexpr EnumNames<ViscositySwitch, 4> switch_names{{
+    {ViscositySwitch::none, "none"},
+    {ViscositySwitch::balsara, "balsara"},
+    {ViscositySwitch::morris_monaghan, "morris_monaghan"},
+    {ViscositySwitch::cullen_dehnen, "cullen_dehnen"},
 }};
-
-template <typename Enum, std::size_t N>
-std::string_view name_of(Enum value,
-                         const std::array<std::pair<std::string_view, Enum>, N>& table) {
-  for (const auto& [text, v] : table) {
-    if (v == value) return text;
-  }
-  return "unknown";
-}
 
 // Shortest text that reads back to the same double.
 std::string number(double value) {
@@ -87,26 +69,200 @@ void require(bool ok, std::string_view key, double value, std::string_view range
   }
 }
 
+// One row of the field table: the key, the allowed range or choices (as the messages state
+// them), a description, and how the field is written as text, read from text and checked.
+struct Field {
+  std::string key;
+  std::string allowed;
+  std::string description;
+  std::function<std::string(const Scheme&)> text;
+  std::function<void(Scheme&, std::string_view key, std::string_view text)> read;
+  // Throws std::invalid_argument naming the key and the allowed range; empty: any value.
+  std::function<void(const Scheme&, const Field&)> check;
+};
+
+using Range = bool (*)(double value, const Scheme& s);
+
+// A real number; validate() requires it finite and in_range.
+Field number_field(std::string key, double Scheme::*member, std::string allowed, Range in_range,
+                   std::string description) {
+  return {std::move(key),
+          std::move(allowed),
+          std::move(description),
+          [member](const Scheme& s) { return number(s.*member); },
+          [member](Scheme& s, std::string_view key, std::string_view text) {
+            s.*member = parse_number(key, text);
+          },
+          [member, in_range](const Scheme& s, const Field& f) {
+            const double v = s.*member;
+            require(std::isfinite(v) && in_range(v, s), f.key, v, f.allowed);
+          }};
+}
+
+// An integer; text that is not a whole number (or beyond 1e9) is rejected.
+Field integer_field(std::string key, int Scheme::*member, std::string allowed, Range in_range,
+                    std::string description) {
+  return {std::move(key),
+          std::move(allowed),
+          std::move(description),
+          [member](const Scheme& s) { return std::to_string(s.*member); },
+          [member](Scheme& s, std::string_view key, std::string_view text) {
+            const double n = parse_number(key, text);
+            if (n != std::floor(n) || std::abs(n) > 1e9) {
+              throw std::invalid_argument("scheme parameter " + std::string(key) + ": '"
+                                          + std::string(text) + "' is not an integer");
+            }
+            s.*member = static_cast<int>(n);
+          },
+          [member, in_range](const Scheme& s, const Field& f) {
+            const double v = s.*member;
+            require(in_range(v, s), f.key, v, f.allowed);
+          }};
+}
+
+// One of an enum's names; parse throws listing them.
+template <typename Enum>
+Field choice_field(std::string key, Enum Scheme::*member, std::string allowed,
+                   Enum (*parse)(std::string_view), std::string description) {
+  return {std::move(key),
+          std::move(allowed),
+          std::move(description),
+          [member](const Scheme& s) { return std::string(to_string(s.*member)); },
+          [member, parse](Scheme& s, std::string_view, std::string_view text) {
+            s.*member = parse(text);
+          },
+          {}};
+}
+
+std::string kernel_names() {
+  std::string allowed;
+  for (const KernelType type : all_kernel_types) {
+    allowed += (allowed.empty() ? "" : ", ") + std::string(to_string(type));
+  }
+  return allowed;
+}
+
+bool positive(double v, const Scheme&) {
+  return v > 0.0;
+}
+bool non_negative(double v, const Scheme&) {
+  return v >= 0.0;
+}
+
+// The one list of the Scheme's fields, in the order of parameters() (validate() checks them in
+// this order too).
+const std::vector<Field>& fields() {
+  static const std::vector<Field> table = [] {
+    std::vector<Field> t;
+    t.push_back(
+        {"name",
+         "any text",
+         "a label for this variant in reports",
+         [](const Scheme& s) { return s.name; },
+         [](Scheme& s, std::string_view, std::string_view text) { s.name = std::string(text); },
+         {}});
+    t.push_back(choice_field("kernel", &Scheme::kernel, kernel_names(), parse_kernel,
+                             "the smoothing kernel"));
+    t.push_back(number_field("eta", &Scheme::eta, "> 0", positive,
+                             "h over the mean particle spacing, h = eta (m/rho)^(1/d)"));
+    t.push_back(choice_field("smoothing", &Scheme::smoothing, allowed_names(smoothing_names),
+                             parse_smoothing_mode, "how h is found"));
+    t.push_back(number_field(
+        "h_tolerance", &Scheme::h_tolerance, "in (0, 0.01]",
+        [](double v, const Scheme&) { return v > 0.0 && v <= 1e-2; },
+        "relative error of h (rho/m)^(1/d) against eta in the h solve"));
+    t.push_back(integer_field(
+        "h_max_iterations", &Scheme::h_max_iterations, "in [1, 1000]",
+        [](double v, const Scheme&) { return v >= 1 && v <= 1000; },
+        "iterations of the h solve (Newton-Raphson with bisection fallback)"));
+    Field pair = choice_field("pair_kernel", &Scheme::pair_kernel, allowed_names(pair_kernel_names),
+                              parse_pair_kernel,
+                              "the kernel of a pair in density and force (non-own: stepwise h)");
+    pair.check = [](const Scheme& s, const Field&) {
+      if (s.pair_kernel != PairKernel::own && s.smoothing != SmoothingMode::stepwise) {
+        throw std::invalid_argument("scheme parameter pair_kernel = "
+                                    + std::string(to_string(s.pair_kernel))
+                                    + " needs smoothing = stepwise (allowed otherwise: own)");
+      }
+    };
+    t.push_back(std::move(pair));
+    t.push_back(choice_field("momentum", &Scheme::momentum, allowed_names(momentum_names),
+                             parse_momentum_form, "the momentum equation"));
+    t.push_back(number_field(
+        "gamma", &Scheme::gamma, "> 1", [](double v, const Scheme&) { return v > 1.0; },
+        "ideal-gas adiabatic index, P = (gamma - 1) rho u"));
+    t.push_back(choice_field("viscosity", &Scheme::viscosity, allowed_names(viscosity_names),
+                             parse_viscosity_form, "the artificial viscosity"));
+    Field alpha = number_field("alpha", &Scheme::alpha, ">= 0", non_negative,
+                               "viscosity strength (the reference alpha with a switch)");
+    alpha.check = [plain = alpha.check](const Scheme& s, const Field& f) {
+      plain(s, f);
+      if (s.viscosity_switch == ViscositySwitch::morris_monaghan
+          || s.viscosity_switch == ViscositySwitch::cullen_dehnen) {
+        // alpha is the reference strength the per-particle alpha_i is measured against.
+        require(s.alpha > 0.0, "alpha", s.alpha, "> 0 with a time-dependent viscosity switch");
+      }
+    };
+    t.push_back(std::move(alpha));
+    t.push_back(number_field("beta", &Scheme::beta, ">= 0", non_negative,
+                             "quadratic viscosity coefficient"));
+    t.push_back(number_field("epsilon", &Scheme::epsilon, "> 0", positive,
+                             "mu's regulariser: r^2 + epsilon h^2"));
+    t.push_back(choice_field("viscosity_switch", &Scheme::viscosity_switch,
+                             allowed_names(switch_names), parse_viscosity_switch,
+                             "how alpha varies (none: constant)"));
+    t.push_back(number_field("alpha_min", &Scheme::alpha_min, ">= 0", non_negative,
+                             "floor of a time-dependent alpha_i"));
+    t.push_back(number_field(
+        "alpha_max", &Scheme::alpha_max, ">= alpha_min",
+        [](double v, const Scheme& s) { return v >= s.alpha_min; },
+        "ceiling of a time-dependent alpha_i"));
+    t.push_back(number_field("switch_decay", &Scheme::switch_decay, "> 0", positive,
+                             "sigma in the decay time tau = h/(sigma c)"));
+    t.push_back(number_field("balsara_epsilon", &Scheme::balsara_epsilon, "> 0", positive,
+                             "eps' in Balsara's factor (guards against div = curl = 0)"));
+    t.push_back({"conductivity",
+                 "true, false",
+                 "artificial thermal conductivity (Price 2008)",
+                 [](const Scheme& s) { return std::string(s.conductivity ? "true" : "false"); },
+                 [](Scheme& s, std::string_view key, std::string_view text) {
+                   s.conductivity = parse_bool(key, text);
+                 },
+                 {}});
+    t.push_back(
+        number_field("alpha_u", &Scheme::alpha_u, ">= 0", non_negative, "conductivity strength"));
+    t.push_back(number_field(
+        "cfl", &Scheme::cfl, "in (0, 1)",
+        [](double v, const Scheme&) { return v > 0.0 && v < 1.0; }, "C in dt = C h/v_sig"));
+    t.push_back(number_field(
+        "force_factor", &Scheme::force_factor, "in (0, 1]",
+        [](double v, const Scheme&) { return v > 0.0 && v <= 1.0; },
+        "dt <= force_factor sqrt(h/|a|)"));
+    return t;
+  }();
+  return table;
+}
+
 }  // namespace
 
 std::string_view to_string(SmoothingMode mode) {
-  return name_of(mode, smoothing_names);
+  return enum_name(mode, smoothing_names);
 }
 std::string_view to_string(MomentumForm form) {
-  return name_of(form, momentum_names);
+  return enum_name(form, momentum_names);
 }
 std::string_view to_string(ViscosityForm form) {
-  return name_of(form, viscosity_names);
+  return enum_name(form, viscosity_names);
 }
 std::string_view to_string(ViscositySwitch type) {
-  return name_of(type, switch_names);
+  return enum_name(type, switch_names);
+}
+std::string_view to_string(PairKernel kernel) {
+  return enum_name(kernel, pair_kernel_names);
 }
 
 SmoothingMode parse_smoothing_mode(std::string_view name) {
   return parse_enum("smoothing mode", name, smoothing_names);
-}
-std::string_view to_string(PairKernel kernel) {
-  return name_of(kernel, pair_kernel_names);
 }
 PairKernel parse_pair_kernel(std::string_view name) {
   return parse_enum("pair kernel", name, pair_kernel_names);
@@ -122,126 +278,38 @@ ViscositySwitch parse_viscosity_switch(std::string_view name) {
 }
 
 void Scheme::validate() const {
-  const auto finite = [](double x) { return std::isfinite(x); };
-  require(finite(eta) && eta > 0.0, "eta", eta, "> 0");
-  require(finite(h_tolerance) && h_tolerance > 0.0 && h_tolerance <= 1e-2, "h_tolerance",
-          h_tolerance, "in (0, 0.01]");
-  require(h_max_iterations >= 1 && h_max_iterations <= 1000, "h_max_iterations", h_max_iterations,
-          "in [1, 1000]");
-  if (pair_kernel != PairKernel::own && smoothing != SmoothingMode::stepwise) {
-    throw std::invalid_argument("scheme parameter pair_kernel = "
-                                + std::string(to_string(pair_kernel))
-                                + " needs smoothing = stepwise (allowed otherwise: own)");
+  for (const Field& f : fields()) {
+    if (f.check) f.check(*this, f);
   }
-  require(finite(gamma) && gamma > 1.0, "gamma", gamma, "> 1");
-  require(finite(alpha) && alpha >= 0.0, "alpha", alpha, ">= 0");
-  require(finite(beta) && beta >= 0.0, "beta", beta, ">= 0");
-  require(finite(epsilon) && epsilon > 0.0, "epsilon", epsilon, "> 0");
-  require(finite(alpha_min) && alpha_min >= 0.0, "alpha_min", alpha_min, ">= 0");
-  require(finite(alpha_max) && alpha_max >= alpha_min, "alpha_max", alpha_max, ">= alpha_min");
-  require(finite(switch_decay) && switch_decay > 0.0, "switch_decay", switch_decay, "> 0");
-  require(finite(balsara_epsilon) && balsara_epsilon > 0.0, "balsara_epsilon", balsara_epsilon,
-          "> 0");
-  if (viscosity_switch == ViscositySwitch::morris_monaghan
-      || viscosity_switch == ViscositySwitch::cullen_dehnen) {
-    // alpha is the reference strength the per-particle alpha_i is measured against.
-    require(alpha > 0.0, "alpha", alpha, "> 0 with a time-dependent viscosity switch");
-  }
-  require(finite(alpha_u) && alpha_u >= 0.0, "alpha_u", alpha_u, ">= 0");
-  require(finite(cfl) && cfl > 0.0 && cfl < 1.0, "cfl", cfl, "in (0, 1)");
-  require(finite(force_factor) && force_factor > 0.0 && force_factor <= 1.0, "force_factor",
-          force_factor, "in (0, 1]");
+}
+
+std::vector<SchemeFieldInfo> scheme_fields() {
+  std::vector<SchemeFieldInfo> out;
+  for (const Field& f : fields()) out.push_back({f.key, f.allowed, f.description});
+  return out;
 }
 
 std::vector<std::pair<std::string, std::string>> parameters(const Scheme& s) {
-  return {
-      {"name", s.name},
-      {"reference", describe(s)},
-      {"kernel", std::string(to_string(s.kernel))},
-      {"eta", number(s.eta)},
-      {"smoothing", std::string(to_string(s.smoothing))},
-      {"h_tolerance", number(s.h_tolerance)},
-      {"h_max_iterations", std::to_string(s.h_max_iterations)},
-      {"pair_kernel", std::string(to_string(s.pair_kernel))},
-      {"momentum", std::string(to_string(s.momentum))},
-      {"gamma", number(s.gamma)},
-      {"viscosity", std::string(to_string(s.viscosity))},
-      {"alpha", number(s.alpha)},
-      {"beta", number(s.beta)},
-      {"epsilon", number(s.epsilon)},
-      {"viscosity_switch", std::string(to_string(s.viscosity_switch))},
-      {"alpha_min", number(s.alpha_min)},
-      {"alpha_max", number(s.alpha_max)},
-      {"switch_decay", number(s.switch_decay)},
-      {"balsara_epsilon", number(s.balsara_epsilon)},
-      {"conductivity", s.conductivity ? "true" : "false"},
-      {"alpha_u", number(s.alpha_u)},
-      {"cfl", number(s.cfl)},
-      {"force_factor", number(s.force_factor)},
-  };
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const Field& f : fields()) {
+    out.emplace_back(f.key, f.text(s));
+    if (f.key == "name") out.emplace_back("reference", describe(s));
+  }
+  return out;
 }
 
 void set_parameter(Scheme& s, std::string_view key, std::string_view value) {
-  const auto num = [&] { return parse_number(key, value); };
-  if (key == "name") {
-    s.name = std::string(value);
-  } else if (key == "kernel") {
-    s.kernel = parse_kernel(value);
-  } else if (key == "eta") {
-    s.eta = num();
-  } else if (key == "smoothing") {
-    s.smoothing = parse_smoothing_mode(value);
-  } else if (key == "h_tolerance") {
-    s.h_tolerance = num();
-  } else if (key == "h_max_iterations") {
-    const double n = num();
-    if (n != std::floor(n) || std::abs(n) > 1e9) {
-      throw std::invalid_argument("scheme parameter h_max_iterations: '" + std::string(value)
-                                  + "' is not an integer");
+  for (const Field& f : fields()) {
+    if (f.key == key) {
+      f.read(s, key, value);
+      return;
     }
-    s.h_max_iterations = static_cast<int>(n);
-  } else if (key == "pair_kernel") {
-    s.pair_kernel = parse_pair_kernel(value);
-  } else if (key == "momentum") {
-    s.momentum = parse_momentum_form(value);
-  } else if (key == "gamma") {
-    s.gamma = num();
-  } else if (key == "viscosity") {
-    s.viscosity = parse_viscosity_form(value);
-  } else if (key == "alpha") {
-    s.alpha = num();
-  } else if (key == "beta") {
-    s.beta = num();
-  } else if (key == "epsilon") {
-    s.epsilon = num();
-  } else if (key == "viscosity_switch") {
-    s.viscosity_switch = parse_viscosity_switch(value);
-  } else if (key == "alpha_min") {
-    s.alpha_min = num();
-  } else if (key == "alpha_max") {
-    s.alpha_max = num();
-  } else if (key == "switch_decay") {
-    s.switch_decay = num();
-  } else if (key == "balsara_epsilon") {
-    s.balsara_epsilon = num();
-  } else if (key == "conductivity") {
-    s.conductivity = parse_bool(key, value);
-  } else if (key == "alpha_u") {
-    s.alpha_u = num();
-  } else if (key == "cfl") {
-    s.cfl = num();
-  } else if (key == "force_factor") {
-    s.force_factor = num();
-  } else {
-    std::string allowed;
-    for (const auto& [k, v] : parameters(Scheme{})) {
-      if (k != "reference") allowed += (allowed.empty() ? "" : ", ") + k;
-    }
-    throw std::invalid_argument("scheme parameter '" + std::string(key)
-                                + "' is unknown (allowed: " + allowed + ")");
   }
+  std::string allowed;
+  for (const Field& f : fields()) allowed += (allowed.empty() ? "" : ", ") + f.key;
+  throw std::invalid_argument("scheme parameter '" + std::string(key)
+                              + "' is unknown (allowed: " + allowed + ")");
 }
-
 std::string describe(const Scheme& s) {
   std::string text;
   if (s.pair_kernel != PairKernel::own) {

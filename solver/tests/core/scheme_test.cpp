@@ -1,5 +1,6 @@
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -120,6 +121,55 @@ TEST(Scheme, EveryParameterIsListedAndReadsBack) {
   EXPECT_NE(describe(s).find("Price 2008"), std::string::npos);
   EXPECT_NE(describe(s).find("Cullen & Dehnen 2010"), std::string::npos);
   EXPECT_NE(describe(Scheme{}).find("Price 2012 eqs. (43)-(45)"), std::string::npos);
+}
+
+TEST(Scheme, TheFieldTableListsEveryParameterWithItsRangeOrChoices) {
+  std::vector<std::string> keys;
+  for (const auto& f : scheme_fields()) {
+    keys.push_back(f.key);
+    EXPECT_FALSE(f.allowed.empty()) << f.key;
+    EXPECT_FALSE(f.description.empty()) << f.key;
+  }
+  const std::vector<std::string> expected{
+      "name",         "kernel",           "eta",          "smoothing",
+      "h_tolerance",  "h_max_iterations", "pair_kernel",  "momentum",
+      "gamma",        "viscosity",        "alpha",        "beta",
+      "epsilon",      "viscosity_switch", "alpha_min",    "alpha_max",
+      "switch_decay", "balsara_epsilon",  "conductivity", "alpha_u",
+      "cfl",          "force_factor"};
+  EXPECT_EQ(keys, expected);
+  std::vector<std::string> listed;
+  for (const auto& [key, value] : parameters(Scheme{})) {
+    if (key != "reference") listed.push_back(key);
+  }
+  EXPECT_EQ(listed, expected);
+  const auto allowed_of = [](const std::string& key) {
+    for (const auto& f : scheme_fields()) {
+      if (f.key == key) return f.allowed;
+    }
+    return std::string();
+  };
+  EXPECT_EQ(allowed_of("cfl"), "in (0, 1)");
+  EXPECT_EQ(allowed_of("alpha_max"), ">= alpha_min");
+  EXPECT_EQ(allowed_of("viscosity_switch"), "none, balsara, morris_monaghan, cullen_dehnen");
+  EXPECT_EQ(allowed_of("kernel"), "cubic, quartic, quintic, wendland-c2, wendland-c4, wendland-c6");
+  // The message of a bad value states the listed range (one line: key, value, range).
+  Scheme s;
+  s.force_factor = 2.0;
+  try {
+    s.validate();
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "scheme parameter force_factor = 2 is out of range: must be in (0, 1]");
+  }
+  try {
+    set_parameter(s, "smoothing", "levels");
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "smoothing mode 'levels' is unknown (allowed: " + allowed_of("smoothing") + ")");
+  }
 }
 
 TEST(Scheme, SetParameterRejectsUnknownKeysAndBadValues) {

@@ -2,7 +2,8 @@
 // The SPH method variant as plain data, chosen at run time. The hot loops are instantiated per
 // kernel, dimension and formulation (see hydro_pair.hpp), so these choices cost nothing inside
 // them. Every field is recorded in output files through parameters(); every field can be set
-// from text through set_parameter() (case files, --set key=value).
+// from text through set_parameter() (case files, --set key=value). Both, and validate(), read
+// one table of the fields (scheme.cpp; listed by scheme_fields()): a new field is added there.
 //
 // Equations and the papers they come from:
 //   momentum grad_h     Price 2012 (JCP 231:759) eqs. (43)-(45) (the numbering SWIFT's "Minimal"
@@ -114,6 +115,16 @@ struct Scheme {
   // Throws std::invalid_argument naming the first bad parameter and its allowed range.
   void validate() const;
 };
+
+// One row of the field table: the key, the allowed range or choices (as validate() and
+// set_parameter() state them in their messages) and a one-line description.
+struct SchemeFieldInfo {
+  std::string key;
+  std::string allowed;
+  std::string description;
+};
+// Every field, in the order of parameters().
+std::vector<SchemeFieldInfo> scheme_fields();
 
 // Every parameter as (key, value) text, in a fixed order, for output files; includes "reference"
 // (the papers and equations of the chosen variant, see describe()).
