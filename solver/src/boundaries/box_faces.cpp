@@ -1,28 +1,26 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/enum_names.hpp"
+
 #include <shockbench/solver/boundaries/box_faces.hpp>
 
 namespace shockbench::solver {
 
+namespace {
+constexpr EnumNames<FaceKind, 3> face_kind_names{{
+    {FaceKind::periodic, "periodic"},
+    {FaceKind::wall, "wall"},
+    {FaceKind::open, "open"},
+}};
+}  // namespace
+
 FaceKind parse_face_kind(std::string_view name) {
-  if (name == "periodic") return FaceKind::periodic;
-  if (name == "wall") return FaceKind::wall;
-  if (name == "open") return FaceKind::open;
-  throw std::invalid_argument("face kind '" + std::string(name)
-                              + "' is unknown (allowed: periodic, wall, open)");
+  return parse_enum("face kind", name, face_kind_names);
 }
 
 std::string_view to_string(FaceKind kind) {
-  switch (kind) {
-    case FaceKind::periodic:
-      return "periodic";
-    case FaceKind::wall:
-      return "wall";
-    case FaceKind::open:
-      return "open";
-  }
-  return "unknown";
+  return enum_name(kind, face_kind_names);
 }
 
 template <int Dim>

@@ -1,21 +1,30 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/enum_names.hpp"
+
 #include <shockbench/solver/kernels/kernel_type.hpp>
 
 namespace shockbench::solver {
 
+namespace {
+
+// The names come from the kernel definitions (K::Definition::name).
+const EnumNames<KernelType, all_kernel_types.size()>& kernel_names() {
+  static const auto names = [] {
+    EnumNames<KernelType, all_kernel_types.size()> table{};
+    for (std::size_t k = 0; k < all_kernel_types.size(); ++k) {
+      table[k] = {all_kernel_types[k], to_string(all_kernel_types[k])};
+    }
+    return table;
+  }();
+  return names;
+}
+
+}  // namespace
+
 KernelType parse_kernel(std::string_view name) {
-  for (const KernelType type : all_kernel_types) {
-    if (name == to_string(type)) return type;
-  }
-  std::string allowed;
-  for (const KernelType type : all_kernel_types) {
-    if (!allowed.empty()) allowed += ", ";
-    allowed += to_string(type);
-  }
-  throw std::invalid_argument("kernel '" + std::string(name) + "' is unknown (allowed: " + allowed
-                              + ")");
+  return parse_enum("kernel", name, kernel_names());
 }
 
 std::string_view to_string(KernelType type) {

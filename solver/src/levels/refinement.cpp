@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/enum_names.hpp"
 #include <Eigen/LU>
 
 #include <shockbench/solver/core/parameter_check.hpp>
@@ -11,15 +12,19 @@
 
 namespace shockbench::solver {
 
+namespace {
+constexpr EnumNames<RefinementField, 2> field_names{{
+    {RefinementField::density, "density"},
+    {RefinementField::pressure, "pressure"},
+}};
+}  // namespace
+
 RefinementField parse_refinement_field(std::string_view name) {
-  if (name == "density") return RefinementField::density;
-  if (name == "pressure") return RefinementField::pressure;
-  throw std::invalid_argument("refinement field '" + std::string(name)
-                              + "' is unknown (allowed: density, pressure)");
+  return parse_enum("refinement field", name, field_names);
 }
 
 std::string_view to_string(RefinementField field) {
-  return field == RefinementField::density ? "density" : "pressure";
+  return enum_name(field, field_names);
 }
 
 void RefinementCriterion::validate() const {

@@ -7,20 +7,26 @@
 #include <string>
 #include <utility>
 
+#include "core/enum_names.hpp"
+
 #include <shockbench/solver/boundaries/wall_reflection.hpp>
 #include <shockbench/solver/regularization/node_pairs.hpp>
 
 namespace shockbench::solver {
 
+namespace {
+constexpr EnumNames<NodeSearch, 2> search_names{{
+    {NodeSearch::binned, "binned"},
+    {NodeSearch::brute_force, "brute_force"},
+}};
+}  // namespace
+
 NodeSearch parse_node_search(std::string_view name) {
-  if (name == "binned") return NodeSearch::binned;
-  if (name == "brute_force") return NodeSearch::brute_force;
-  throw std::invalid_argument("node search '" + std::string(name)
-                              + "' is unknown (allowed: binned, brute_force)");
+  return parse_enum("node search", name, search_names);
 }
 
 std::string_view to_string(NodeSearch search) {
-  return search == NodeSearch::binned ? "binned" : "brute_force";
+  return enum_name(search, search_names);
 }
 
 namespace {

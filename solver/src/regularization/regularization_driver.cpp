@@ -4,6 +4,8 @@
 #include <string>
 #include <utility>
 
+#include "core/enum_names.hpp"
+
 #include <shockbench/solver/levels/level_grading.hpp>
 #include <shockbench/solver/neighbours/cell_list.hpp>
 #include <shockbench/solver/regularization/regularization_driver.hpp>
@@ -37,24 +39,20 @@ void keep_worst(ConservationErrors<Dim>& worst, const ConservationErrors<Dim>& e
 
 }  // namespace
 
+namespace {
+constexpr EnumNames<StartRule, 3> start_rule_names{{
+    {StartRule::none, "none"},
+    {StartRule::transfer, "transfer"},
+    {StartRule::nearest, "nearest"},
+}};
+}  // namespace
+
 StartRule parse_start_rule(std::string_view name) {
-  if (name == "none") return StartRule::none;
-  if (name == "transfer") return StartRule::transfer;
-  if (name == "nearest") return StartRule::nearest;
-  throw std::invalid_argument("start rule '" + std::string(name)
-                              + "' is unknown (allowed: none, transfer, nearest)");
+  return parse_enum("start rule", name, start_rule_names);
 }
 
 std::string_view to_string(StartRule rule) {
-  switch (rule) {
-    case StartRule::none:
-      return "none";
-    case StartRule::transfer:
-      return "transfer";
-    case StartRule::nearest:
-      return "nearest";
-  }
-  return "unknown";
+  return enum_name(rule, start_rule_names);
 }
 
 template <int Dim>

@@ -2,6 +2,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/enum_names.hpp"
+
 #include <shockbench/solver/core/parameter_check.hpp>
 #include <shockbench/solver/regularization/regularization_trigger.hpp>
 
@@ -75,18 +77,17 @@ DisorderMeasure partition_of_unity_error(const ParticleSet<Dim>& p, std::size_t 
   return result;
 }
 
+namespace {
+constexpr EnumNames<TriggerReason, 4> reason_names{{
+    {TriggerReason::none, "none"},
+    {TriggerReason::interval, "interval"},
+    {TriggerReason::displacement, "displacement"},
+    {TriggerReason::unity_error, "unity_error"},
+}};
+}  // namespace
+
 std::string_view to_string(TriggerReason reason) {
-  switch (reason) {
-    case TriggerReason::none:
-      return "none";
-    case TriggerReason::interval:
-      return "interval";
-    case TriggerReason::displacement:
-      return "displacement";
-    case TriggerReason::unity_error:
-      return "unity_error";
-  }
-  return "unknown";
+  return enum_name(reason, reason_names);
 }
 
 void RegularizationTrigger::validate() const {

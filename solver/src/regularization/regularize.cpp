@@ -2,6 +2,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/enum_names.hpp"
 #include "regularization/transfer.hpp"
 
 #include <shockbench/solver/core/parameter_check.hpp>
@@ -9,59 +10,46 @@
 
 namespace shockbench::solver {
 
+namespace {
+constexpr EnumNames<TransferKind, 2> transfer_names{{
+    {TransferKind::scatter, "scatter"},
+    {TransferKind::gather, "gather"},
+}};
+constexpr EnumNames<GatherCorrection, 3> correction_names{{
+    {GatherCorrection::none, "none"},
+    {GatherCorrection::shepard, "shepard"},
+    {GatherCorrection::linear, "linear"},
+}};
+constexpr EnumNames<TransferSmoothing, 4> transfer_smoothing_names{{
+    {TransferSmoothing::particle, "particle"},
+    {TransferSmoothing::mean_h, "mean_h"},
+    {TransferSmoothing::kernel_average, "kernel_average"},
+    {TransferSmoothing::m4prime, "m4prime"},
+}};
+}  // namespace
+
 TransferKind parse_transfer_kind(std::string_view name) {
-  if (name == "scatter") return TransferKind::scatter;
-  if (name == "gather") return TransferKind::gather;
-  throw std::invalid_argument("transfer '" + std::string(name)
-                              + "' is unknown (allowed: scatter, gather)");
+  return parse_enum("transfer", name, transfer_names);
 }
 
 GatherCorrection parse_gather_correction(std::string_view name) {
-  if (name == "none") return GatherCorrection::none;
-  if (name == "shepard") return GatherCorrection::shepard;
-  if (name == "linear") return GatherCorrection::linear;
-  throw std::invalid_argument("gather correction '" + std::string(name)
-                              + "' is unknown (allowed: none, shepard, linear)");
+  return parse_enum("gather correction", name, correction_names);
 }
 
 TransferSmoothing parse_transfer_smoothing(std::string_view name) {
-  if (name == "particle") return TransferSmoothing::particle;
-  if (name == "mean_h") return TransferSmoothing::mean_h;
-  if (name == "kernel_average") return TransferSmoothing::kernel_average;
-  if (name == "m4prime") return TransferSmoothing::m4prime;
-  throw std::invalid_argument(
-      "transfer smoothing '" + std::string(name)
-      + "' is unknown (allowed: particle, mean_h, kernel_average, m4prime)");
+  return parse_enum("transfer smoothing", name, transfer_smoothing_names);
 }
 
 std::string_view to_string(TransferSmoothing smoothing) {
-  switch (smoothing) {
-    case TransferSmoothing::particle:
-      return "particle";
-    case TransferSmoothing::mean_h:
-      return "mean_h";
-    case TransferSmoothing::kernel_average:
-      return "kernel_average";
-    case TransferSmoothing::m4prime:
-      return "m4prime";
-  }
-  return "unknown";
+  return enum_name(smoothing, transfer_smoothing_names);
 }
 
 std::string_view to_string(TransferKind kind) {
-  return kind == TransferKind::scatter ? "scatter" : "gather";
+  return enum_name(kind, transfer_names);
 }
 
 std::string_view to_string(GatherCorrection correction) {
-  switch (correction) {
-    case GatherCorrection::none:
-      return "none";
-    case GatherCorrection::shepard:
-      return "shepard";
-    case GatherCorrection::linear:
-      return "linear";
-  }
-  return "unknown";
+  return enum_name(correction, correction_names);
 }
 
 void RegularizationOptions::validate() const {

@@ -3,28 +3,26 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/enum_names.hpp"
+
 #include <shockbench/solver/setups/lattice.hpp>
 
 namespace shockbench::solver {
 
+namespace {
+constexpr EnumNames<LatticeType, 3> lattice_names{{
+    {LatticeType::cubic, "cubic"},
+    {LatticeType::close_packed, "close_packed"},
+    {LatticeType::body_centred, "body_centred"},
+}};
+}  // namespace
+
 LatticeType parse_lattice(std::string_view name) {
-  if (name == "cubic") return LatticeType::cubic;
-  if (name == "close_packed") return LatticeType::close_packed;
-  if (name == "body_centred") return LatticeType::body_centred;
-  throw std::invalid_argument("lattice '" + std::string(name)
-                              + "' is unknown (allowed: cubic, close_packed, body_centred)");
+  return parse_enum("lattice", name, lattice_names);
 }
 
 std::string_view to_string(LatticeType type) {
-  switch (type) {
-    case LatticeType::cubic:
-      return "cubic";
-    case LatticeType::close_packed:
-      return "close_packed";
-    case LatticeType::body_centred:
-      return "body_centred";
-  }
-  return "unknown";
+  return enum_name(type, lattice_names);
 }
 
 template <int Dim>

@@ -1,19 +1,25 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/enum_names.hpp"
+
 #include <shockbench/solver/stepping/integrator.hpp>
 
 namespace shockbench::solver {
 
+namespace {
+constexpr EnumNames<Integrator, 2> integrator_names{{
+    {Integrator::leapfrog_kdk, "leapfrog_kdk"},
+    {Integrator::predictor_corrector, "predictor_corrector"},
+}};
+}  // namespace
+
 std::string_view to_string(Integrator integrator) {
-  return integrator == Integrator::leapfrog_kdk ? "leapfrog_kdk" : "predictor_corrector";
+  return enum_name(integrator, integrator_names);
 }
 
 Integrator parse_integrator(std::string_view name) {
-  if (name == "leapfrog_kdk") return Integrator::leapfrog_kdk;
-  if (name == "predictor_corrector") return Integrator::predictor_corrector;
-  throw std::invalid_argument("integrator '" + std::string(name)
-                              + "' is unknown (allowed: leapfrog_kdk, predictor_corrector)");
+  return parse_enum("integrator", name, integrator_names);
 }
 
 }  // namespace shockbench::solver
