@@ -3,9 +3,9 @@
 #include <set>
 #include <stdexcept>
 
-#include "io/atomic_write.hpp"
 #include "io/hdf5_util.hpp"
 
+#include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/solver/io/snapshot_reference.hpp>
 
 namespace shockbench::solver {

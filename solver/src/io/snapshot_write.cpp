@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "io/atomic_write.hpp"
 #include "io/hdf5_util.hpp"
 #include "io/snapshot_fields.hpp"
 #include "io/snapshot_names.hpp"
 
+#include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/solver/io/snapshot.hpp>
 
 namespace shockbench::solver {

@@ -7,8 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "io/atomic_write.hpp"
-
+#include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/solver/io/xdmf.hpp>
 
 namespace shockbench::solver {

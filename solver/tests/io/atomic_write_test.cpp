@@ -1,11 +1,14 @@
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
-#include <shockbench/verification/run/atomic_file.hpp>
+#include <shockbench/solver/io/atomic_write.hpp>
 
-namespace shockbench::verification {
+namespace shockbench::solver {
 namespace {
 
 std::string slurp(const std::filesystem::path& p) {
@@ -15,7 +18,7 @@ std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-TEST(AtomicFile, ReplacesContentsAndLeavesNoTemporary) {
+TEST(AtomicWrite, ReplacesContentsAndLeavesNoTemporary) {
   const auto dir = std::filesystem::temp_directory_path() / "shockbench_atomic_test";
   std::filesystem::remove_all(dir);
   const auto target = dir / "nested" / "results.json";
@@ -31,7 +34,7 @@ TEST(AtomicFile, ReplacesContentsAndLeavesNoTemporary) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(AtomicFile, UnwritableTargetThrowsAndNamesTheFile) {
+TEST(AtomicWrite, UnwritableTargetThrowsAndNamesTheFile) {
   try {
     write_file_atomically("/proc/shockbench/not-here.json", "x");
     FAIL() << "expected an exception";
@@ -40,5 +43,30 @@ TEST(AtomicFile, UnwritableTargetThrowsAndNamesTheFile) {
   }
 }
 
+TEST(AtomicWrite, TheTemporaryIsASiblingNamedForThisProcess) {
+  const std::filesystem::path target = "out/run.json";
+  EXPECT_EQ(temporary_path(target),
+            std::filesystem::path("out/run.json.tmp." + std::to_string(::getpid())));
+}
+
+TEST(AtomicWrite, AFailingWriterLeavesTheTargetAndNoTemporary) {
+  const auto dir = std::filesystem::temp_directory_path() / "shockbench_atomic_failing_test";
+  std::filesystem::remove_all(dir);
+  const auto target = dir / "results.json";
+  write_file_atomically(target, "kept");
+  try {
+    write_atomically(target, [](const std::filesystem::path& tmp) {
+      std::ofstream(tmp) << "half";
+      throw std::runtime_error("writer failed");
+    });
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "writer failed");
+  }
+  EXPECT_EQ(slurp(target), "kept");
+  EXPECT_FALSE(std::filesystem::exists(temporary_path(target)));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
-}  // namespace shockbench::verification
+}  // namespace shockbench::solver

@@ -6,6 +6,7 @@
 #include "support/snapshot_test_util.hpp"
 #include <gtest/gtest.h>
 
+#include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/solver/io/snapshot.hpp>
 #include <shockbench/solver/io/snapshot_reference.hpp>
 
@@ -39,7 +40,7 @@ TEST(SnapshotReference, RoundTripsColumnsAndJumpsAndKeepsTheSnapshot) {
   const auto cols = columns(n);
   const auto table = jumps();
   write_reference(path, cols, table);
-  EXPECT_FALSE(std::filesystem::exists(dir / "snap.h5.tmp"));
+  EXPECT_FALSE(std::filesystem::exists(temporary_path(dir / "snap.h5")));
 
   const ReferenceData back = read_reference(path);
   ASSERT_EQ(back.columns.size(), cols.size());
@@ -87,7 +88,7 @@ TEST(SnapshotReference, RejectsMismatchesAndLeavesTheFileAlone) {
   const std::vector<ReferenceColumn> twice{{"rho", std::vector<double>(4)},
                                            {"rho", std::vector<double>(4)}};
   EXPECT_THROW(write_reference(path, twice, jumps()), std::invalid_argument);
-  EXPECT_FALSE(std::filesystem::exists(dir / "snap.h5.tmp"));
+  EXPECT_FALSE(std::filesystem::exists(temporary_path(dir / "snap.h5")));
   try {
     read_reference(path);
     ADD_FAILURE() << "no /Reference expected";

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/solver/io/snapshot.hpp>
 
 namespace shockbench::solver {
@@ -33,7 +34,7 @@ TYPED_TEST(SnapshotRoundTrip, ReproducesEveryFieldBitForBitAndExcludesGhosts) {
   ASSERT_EQ(back.particles.size(), n);
   back.particles.check_consistent();
   EXPECT_TRUE(test::same_bits(particles, back.particles, n));
-  EXPECT_FALSE(std::filesystem::exists(dir / "snap.h5.tmp"));
+  EXPECT_FALSE(std::filesystem::exists(temporary_path(dir / "snap.h5")));
 }
 
 TYPED_TEST(SnapshotRoundTrip, ReproducesTheMetadata) {
@@ -243,7 +244,7 @@ TEST(Snapshot, FailedWriteLeavesNoFileAtTheTarget) {
   EXPECT_THROW(write_snapshot(target, test::awkward_particles<1>(4), 4, test::full_metadata<1>()),
                std::runtime_error);
   EXPECT_FALSE(std::filesystem::exists(target));
-  EXPECT_FALSE(std::filesystem::exists(target.string() + ".tmp"));
+  EXPECT_FALSE(std::filesystem::exists(temporary_path(target)));
 }
 
 TEST(Snapshot, WriteFailingHalfwayKeepsThePreviousFile) {
@@ -257,7 +258,7 @@ TEST(Snapshot, WriteFailingHalfwayKeepsThePreviousFile) {
   bad.parameters.push_back({"Hydro:gamma", 1.4});
   EXPECT_THROW(write_snapshot(target, test::awkward_particles<1>(6), 6, bad),
                std::invalid_argument);
-  EXPECT_FALSE(std::filesystem::exists(target.string() + ".tmp"));
+  EXPECT_FALSE(std::filesystem::exists(temporary_path(target)));
   const auto kept = read_snapshot<1>(target);
   EXPECT_EQ(kept.particles.size(), 4u);
   EXPECT_EQ(kept.metadata.step, test::full_metadata<1>().step);

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/solver/io/snapshot.hpp>
 #include <shockbench/solver/io/xdmf.hpp>
 
@@ -88,7 +89,7 @@ TEST(Xdmf, SnapshotFileDescribesTheDatasets) {
   const double time = 0.1 + 1e-17;
   write_snapshot(dir / "snap&1.h5", test::awkward_particles<2>(n), n, test::full_metadata<2>());
   write_xdmf_snapshot(dir / "snap.xmf", "snap&1.h5", n, 2, time);
-  EXPECT_FALSE(std::filesystem::exists(dir / "snap.xmf.tmp"));
+  EXPECT_FALSE(std::filesystem::exists(temporary_path(dir / "snap.xmf")));
   const XmlElement root = parse_file(dir / "snap.xmf");
   EXPECT_EQ(root.name, "Xdmf");
   EXPECT_EQ(root.attributes.at("Version"), "3.0");

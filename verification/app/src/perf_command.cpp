@@ -18,7 +18,7 @@
 #include <shockbench/perf/dashboard_summary.hpp>
 #include <shockbench/perf/history.hpp>
 #include <shockbench/perf/targets.hpp>
-#include <shockbench/verification/run/atomic_file.hpp>
+#include <shockbench/solver/io/atomic_write.hpp>
 
 namespace shockbench::app {
 namespace {
@@ -162,7 +162,7 @@ int run_dashboard(const DashboardCli& d) {
   summary["history"] = d.history;
   const fs::path out = d.out;
   const fs::path summary_file = out / "perf_summary.json";
-  ver::write_file_atomically(summary_file, summary.dump(1) + "\n");
+  shockbench::solver::write_file_atomically(summary_file, summary.dump(1) + "\n");
   std::size_t raw = 0, normalised = 0;
   for (const auto& r : summary["regressions"])
     (r["normalised"].get<bool>() ? normalised : raw) += 1;

@@ -15,9 +15,9 @@
 #include <unistd.h>
 
 #include <shockbench/perf/machine_context.hpp>
+#include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/verification/config/parameter_set.hpp>
 #include <shockbench/verification/gates/golden.hpp>
-#include <shockbench/verification/run/atomic_file.hpp>
 #include <shockbench/verification/suite/suite_results.hpp>
 #include <shockbench/verification/suite/suite_runner.hpp>
 #include <shockbench/verification/suite/variant_comparison.hpp>
@@ -121,7 +121,7 @@ int update_golden(const SuiteOptions& o) {
       }
     }
     if (!outcome.ok) status = 1;
-    sv::write_file_atomically(file, now.dump(1) + "\n");
+    shockbench::solver::write_file_atomically(file, now.dump(1) + "\n");
     std::printf("%-40s %s\n", file.filename().string().c_str(),
                 !outcome.ok ? ("FAILED: " + outcome.error).c_str()
                 : is_new    ? "new"
@@ -220,7 +220,7 @@ int run_suite_command(const SuiteOptions& o, bool compare) {
     table += sv::comparison_table(comparison) + "\n";
   }
   table += sv::gate_table(gates, plan, outcomes);
-  sv::write_file_atomically(out / "results.json", results.dump(1) + "\n");
+  shockbench::solver::write_file_atomically(out / "results.json", results.dump(1) + "\n");
   std::fputs(table.c_str(), stdout);
   std::printf("results: %s\n", (out / "results.json").string().c_str());
 

@@ -2,8 +2,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/verification/norms/errors_file.hpp>
-#include <shockbench/verification/run/atomic_file.hpp>
 
 namespace shockbench::verification {
 namespace {
@@ -91,8 +91,8 @@ std::vector<ErrorRow> errors_from_json(const nlohmann::json& j) {
 }
 
 void write_errors_files(const std::filesystem::path& dir, const std::vector<ErrorRow>& rows) {
-  write_file_atomically(dir / "errors.csv", errors_csv(rows));
-  write_file_atomically(dir / "errors.json", errors_json(rows).dump(1) + "\n");
+  solver::write_file_atomically(dir / "errors.csv", errors_csv(rows));
+  solver::write_file_atomically(dir / "errors.json", errors_json(rows).dump(1) + "\n");
 }
 
 std::vector<ErrorRow> read_errors_file(const std::filesystem::path& dir) {

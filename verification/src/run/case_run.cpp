@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/solver/io/snapshot.hpp>
 #include <shockbench/solver/io/snapshot_reference.hpp>
 #include <shockbench/solver/io/xdmf.hpp>
@@ -12,7 +13,6 @@
 #include <shockbench/verification/config/build_info.hpp>
 #include <shockbench/verification/norms/case_norms.hpp>
 #include <shockbench/verification/norms/flow_metrics.hpp>
-#include <shockbench/verification/run/atomic_file.hpp>
 #include <shockbench/verification/run/case_run.hpp>
 #include <shockbench/verification/run/progress.hpp>
 
@@ -160,7 +160,7 @@ void judge_exact(const ExactSolution& exact, const sv::Simulation<Dim>& sim, con
                   st.e);
     csv += line;
   }
-  write_file_atomically(folder / "exact.csv", csv);
+  sv::write_file_atomically(folder / "exact.csv", csv);
 }
 
 // The flow cases: no exact solution at the particles; their metrics and the density grid.
@@ -359,9 +359,9 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
   if (outcome.ok) {
     for (auto& r : outcome.errors) r.wall_s = run["wall_s"];
     write_errors_files(folder, outcome.errors);
-    write_file_atomically(folder / "metrics.json", outcome.metrics.dump(1) + "\n");
+    sv::write_file_atomically(folder / "metrics.json", outcome.metrics.dump(1) + "\n");
   }
-  write_file_atomically(folder / "run.json", run.dump(1) + "\n");
+  sv::write_file_atomically(folder / "run.json", run.dump(1) + "\n");
   outcome.summary = summary_text(outcome, s, n);
   return outcome;
 }

@@ -3,8 +3,8 @@
 
 #include <unistd.h>
 
+#include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/verification/config/text_hash.hpp>
-#include <shockbench/verification/run/atomic_file.hpp>
 #include <shockbench/verification/run/run_cache.hpp>
 
 namespace shockbench::verification {
@@ -63,7 +63,7 @@ RunOutcome RunCache::get(const CaseRequest& request) {
   options.quiet = true;
   options.snapshots = false;
   RunOutcome outcome = run_case(library_, request, options);
-  if (!stamp_.empty()) write_file_atomically(outcome.folder / "stamp", stamp_);
+  if (!stamp_.empty()) solver::write_file_atomically(outcome.folder / "stamp", stamp_);
   std::error_code ec;
   std::filesystem::remove_all(folder, ec);
   std::filesystem::rename(outcome.folder, folder, ec);

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <thread>
 
-#include <shockbench/verification/run/atomic_file.hpp>
+#include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/verification/run/run_cache.hpp>
 #include <shockbench/verification/suite/process.hpp>
 #include <shockbench/verification/suite/suite_runner.hpp>
@@ -56,7 +56,7 @@ void write_crash_record(const fs::path& folder, const PlannedRun& r, int status)
                         {"wall_s", 0.0},
                         {"particles", 0},
                         {"steps", 0}};
-  write_file_atomically(folder / "run.json", run.dump(1) + "\n");
+  solver::write_file_atomically(folder / "run.json", run.dump(1) + "\n");
 }
 
 RunOutcome execute(const PlannedRun& r, const SuiteRunOptions& o, int threads) {
@@ -93,7 +93,7 @@ RunOutcome execute(const PlannedRun& r, const SuiteRunOptions& o, int threads) {
                                              r.request.resolution);
   fs::remove_all(final_folder, ec);
   if (fs::exists(written / "run.json")) {
-    write_file_atomically(written / "summary.txt", result.out);
+    solver::write_file_atomically(written / "summary.txt", result.out);
     fs::rename(written, final_folder);
   } else {
     write_crash_record(final_folder, r, result.status);

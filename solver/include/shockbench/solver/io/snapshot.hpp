@@ -28,8 +28,9 @@
 //                 binary64, uncompressed: reading returns the same bits.
 //   free-form groups of SnapshotMetadata::extra_groups, and /Reference (snapshot_reference.hpp).
 //
-// Writes are atomic: the file is written to `path + ".tmp"` and renamed over `path`, so a
-// crash leaves either the old file or the new one. Not thread-safe (serial HDF5).
+// Writes are atomic (atomic_write.hpp): the file is written to a temporary sibling and renamed
+// over `path`, so a crash leaves either the old file or the new one. Not thread-safe (serial
+// HDF5).
 
 #include <cstddef>
 #include <cstdint>
