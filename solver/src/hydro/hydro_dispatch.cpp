@@ -1,6 +1,8 @@
 // Run-time kernel dispatch of the density and force passes, instantiated once here for every
 // kernel and dimension so that callers pay neither the compile time nor a per-pair branch.
 
+#include "hydro/force_loops.hpp"
+
 #include <shockbench/solver/hydro/density.hpp>
 #include <shockbench/solver/hydro/forces.hpp>
 #include <shockbench/solver/kernels/kernel_type.hpp>
@@ -18,6 +20,27 @@ DensityReport compute_density(ParticleSet<Dim>& particles, std::size_t n_active,
   });
 }
 
+// The pair buffers are complete only here, so the workspace's special members live here too.
+template <int Dim>
+ForceWorkspace<Dim>::ForceWorkspace() = default;
+template <int Dim>
+ForceWorkspace<Dim>::ForceWorkspace(const ForceWorkspace& other)
+    : source(other.source),
+      v_sig(other.v_sig),
+      pairs(other.pairs ? std::make_unique<PairBuffers<Dim>>(*other.pairs) : nullptr),
+      sweep(other.sweep) {}
+template <int Dim>
+ForceWorkspace<Dim>::ForceWorkspace(ForceWorkspace&& other) noexcept = default;
+template <int Dim>
+ForceWorkspace<Dim>& ForceWorkspace<Dim>::operator=(const ForceWorkspace& other) {
+  if (this != &other) *this = ForceWorkspace(other);
+  return *this;
+}
+template <int Dim>
+ForceWorkspace<Dim>& ForceWorkspace<Dim>::operator=(ForceWorkspace&& other) noexcept = default;
+template <int Dim>
+ForceWorkspace<Dim>::~ForceWorkspace() = default;
+
 template <int Dim>
 void compute_forces(ParticleSet<Dim>& particles, std::size_t n_active, const NeighbourList& list,
                     const Box<Dim>& box, const Scheme& scheme, ForceWorkspace<Dim>& work) {
@@ -32,7 +55,8 @@ void compute_forces(ParticleSet<Dim>& particles, std::size_t n_active, const Nei
                                             std::span<const double>, const Box<D>&, const Scheme&, \
                                             DensityWorkspace<D>&, const DensityOptions&);          \
   template void compute_forces<D>(ParticleSet<D>&, std::size_t, const NeighbourList&,              \
-                                  const Box<D>&, const Scheme&, ForceWorkspace<D>&);
+                                  const Box<D>&, const Scheme&, ForceWorkspace<D>&);               \
+  template struct ForceWorkspace<D>;
 SHOCKBENCH_INSTANTIATE(1)
 SHOCKBENCH_INSTANTIATE(2)
 SHOCKBENCH_INSTANTIATE(3)

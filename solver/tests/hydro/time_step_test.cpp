@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "hydro/force_loops.hpp"
 #include "support/hydro_fixtures.hpp"
 #include <gtest/gtest.h>
 

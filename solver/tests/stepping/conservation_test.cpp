@@ -6,6 +6,7 @@
 #include <random>
 #include <string>
 
+#include "hydro/force_loops.hpp"
 #include "support/hydro_fixtures.hpp"
 #include <gtest/gtest.h>
 

@@ -47,8 +47,9 @@ struct alignas(64) ForceSource {
   PairSide side;
 };
 
-// Compile-time choice of the pair equations (see with_formulation in forces.hpp). MeanH: both
-// sides use dW/dr at h_ij = (h_a + h_b)/2 (Scheme::pair_kernel mean_h; with monaghan92 only).
+// Compile-time choice of the pair equations (see with_formulation in the force loops,
+// hydro/force_loops.hpp). MeanH: both sides use dW/dr at h_ij = (h_a + h_b)/2 (Scheme::pair_kernel
+// mean_h; with monaghan92 only).
 template <MomentumForm M, ViscosityForm V, bool Conduction, bool MeanH = false>
 struct Formulation {
   static constexpr MomentumForm momentum = M;
