@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 
+#include <shockbench/solver/core/scheme.hpp>
 #include <shockbench/verification/config/case_library.hpp>
 #include <shockbench/verification/run/case_run.hpp>
 
@@ -15,13 +16,33 @@ namespace shockbench::app {
 
 namespace sv = shockbench::verification;
 
+namespace {
+
+// The Scheme's field table (scheme_fields()), one key a line, with the defaults of Scheme{}.
+void print_scheme_fields() {
+  const auto defaults = solver::parameters(solver::Scheme{});
+  const auto default_of = [&](const std::string& key) {
+    for (const auto& [k, v] : defaults) {
+      if (k == key) return v;
+    }
+    return std::string();
+  };
+  std::printf("Scheme keys (--set Scheme:key=value, or a case file's Scheme section):\n");
+  for (const auto& f : solver::scheme_fields()) {
+    std::printf("  %-17s %s (default %s; allowed: %s)\n", f.key.c_str(), f.description.c_str(),
+                default_of(f.key).c_str(), f.allowed.c_str());
+  }
+}
+
+}  // namespace
+
 void add_run_command(CLI::App& app) {
   struct Options {
     std::string case_name, variant = "standard", out = "out", cases;
     int dim = 0, threads = 0;
     double resolution = 0.0;
     std::vector<std::string> set;
-    bool quiet = false, no_snapshots = false, list = false;
+    bool quiet = false, no_snapshots = false, list = false, help_scheme = false;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
@@ -47,10 +68,18 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--no-snapshots", o->no_snapshots,
                 "Write only the final snapshot (with the exact solution)");
   cmd->add_flag("--list", o->list, "List the cases and variants, then exit");
+  cmd->add_flag("--help-scheme", o->help_scheme,
+                "List the Scheme keys (--set Scheme:key=value) with their allowed values, "
+                "defaults and meaning, then exit");
   cmd->callback([o, resolution_option, threads_option] {
     try {
       const sv::CaseLibrary library = o->cases.empty() ? sv::CaseLibrary::embedded()
                                                        : sv::CaseLibrary::from_directory(o->cases);
+      if (o->help_scheme) {
+        print_scheme_fields();
+        set_exit_status(0);
+        return;
+      }
       if (o->list) {
         std::printf("cases:");
         for (const auto& c : library.case_names()) std::printf(" %s", c.c_str());

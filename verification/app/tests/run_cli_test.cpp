@@ -102,4 +102,18 @@ TEST(RunBadInput, ACaseFileErrorNamesTheFileAndTheKey) {
   fs::remove_all(dir);
 }
 
+// The listing docs/extending.md points to: every Scheme key with its range and default.
+TEST(RunHelpScheme, ListsEveryKeyWithItsRangeAndDefault) {
+  const auto r = run_shockbench("run --help-scheme");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_NE(r.out.find("  cfl               C in dt = C h/v_sig (default 0.3; allowed: in (0, 1))"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("(default none; allowed: none, balsara, morris_monaghan, cullen_dehnen)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 23) << r.out;  // a title, 22 keys
+}
+
 }  // namespace
