@@ -7,20 +7,26 @@
 #include <string>
 #include <utility>
 
+#include "core/enum_names.hpp"
+
 #include <shockbench/solver/boundaries/wall_reflection.hpp>
 #include <shockbench/solver/regularization/node_pairs.hpp>
 
 namespace shockbench::solver {
 
+namespace {
+constexpr EnumNames<NodeSearch, 2> search_names{{
+    {NodeSearch::binned, "binned"},
+    {NodeSearch::brute_force, "brute_force"},
+}};
+}  // namespace
+
 NodeSearch parse_node_search(std::string_view name) {
-  if (name == "binned") return NodeSearch::binned;
-  if (name == "brute_force") return NodeSearch::brute_force;
-  throw std::invalid_argument("node search '" + std::string(name)
-                              + "' is unknown (allowed: binned, brute_force)");
+  return parse_enum("node search", name, search_names);
 }
 
 std::string_view to_string(NodeSearch search) {
-  return search == NodeSearch::binned ? "binned" : "brute_force";
+  return enum_name(search, search_names);
 }
 
 namespace {
@@ -116,7 +122,7 @@ class NodeBins {
 
 // The reflection patterns of x within reach r of wall faces, 0 (direct) first.
 template <int Dim>
-std::size_t wall_patterns(const Vec<Dim>& x, double r, const WallSpec<Dim>& domain,
+std::size_t wall_patterns(const Vec<Dim>& x, double r, const BoxFaces<Dim>& domain,
                           bool mirror_walls, std::array<ReflectionPattern, 27>& out) {
   std::array<std::array<ReflectionPattern, 3>, Dim> options{};
   std::array<std::size_t, Dim> n_options{};
@@ -151,7 +157,7 @@ std::size_t wall_patterns(const Vec<Dim>& x, double r, const WallSpec<Dim>& doma
 template <int Dim>
 NodePairs find_node_pairs(std::span<const Vec<Dim>> x, std::span<const double> reach,
                           std::span<const Vec<Dim>> nodes, std::span<const double> node_reach,
-                          const WallSpec<Dim>& domain, bool mirror_walls, NodeSearch search) {
+                          const BoxFaces<Dim>& domain, bool mirror_walls, NodeSearch search) {
   domain.validate();
   if (x.size() != reach.size()) {
     throw std::invalid_argument("find_node_pairs: x and reach must have the same length");
@@ -255,7 +261,7 @@ NodePairs transpose_node_pairs(const NodePairs& pairs, std::size_t n_columns) {
 #define SHOCKBENCH_INSTANTIATE(D)                                                         \
   template NodePairs find_node_pairs<D>(std::span<const Vec<D>>, std::span<const double>, \
                                         std::span<const Vec<D>>, std::span<const double>, \
-                                        const WallSpec<D>&, bool, NodeSearch);
+                                        const BoxFaces<D>&, bool, NodeSearch);
 SHOCKBENCH_INSTANTIATE(1)
 SHOCKBENCH_INSTANTIATE(2)
 SHOCKBENCH_INSTANTIATE(3)

@@ -4,7 +4,7 @@
 
 #include <shockbench/verification/config/number_text.hpp>
 #include <shockbench/verification/norms/errors_file.hpp>
-#include <shockbench/verification/run/atomic_file.hpp>
+#include <shockbench/solver/io/atomic_write.hpp>
 
 namespace shockbench::verification {
 namespace {
@@ -87,8 +87,8 @@ std::vector<ErrorRow> errors_from_json(const nlohmann::json& j) {
 }
 
 void write_errors_files(const std::filesystem::path& dir, const std::vector<ErrorRow>& rows) {
-  write_file_atomically(dir / "errors.csv", errors_csv(rows));
-  write_file_atomically(dir / "errors.json", errors_json(rows).dump(1) + "\n");
+  solver::write_file_atomically(dir / "errors.csv", errors_csv(rows));
+  solver::write_file_atomically(dir / "errors.json", errors_json(rows).dump(1) + "\n");
 }
 
 std::vector<ErrorRow> read_errors_file(const std::filesystem::path& dir) {

@@ -14,7 +14,7 @@
 #include <shockbench/solver/stepping/conservation_log.hpp>
 #include <shockbench/verification/config/build_info.hpp>
 #include <shockbench/verification/norms/case_norms.hpp>
-#include <shockbench/verification/run/atomic_file.hpp>
+#include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/verification/run/case_run.hpp>
 #include <shockbench/verification/run/progress.hpp>
 
@@ -38,7 +38,7 @@ sv::SnapshotMetadata<Dim> metadata(const PreparedCase<Dim>& prepared,
   m.dt = sim.state().dt_next;
   m.next_output_index = next_output;
   m.run_state = {{"DtLast", sim.state().dt_last}};
-  m.box = sim.boundary().box;
+  m.box = sim.box_faces().box;
   m.code_version = code_version();
   m.git_commit = git_commit();
   m.build_flags = build_flags();
@@ -148,7 +148,7 @@ void write_exact_profile(const SampledExact& sampled, const ExactSolution& exact
                   st.e);
     csv += line;
   }
-  write_file_atomically(file, csv);
+  sv::write_file_atomically(file, csv);
 }
 
 // Against the exact solution: the error rows, the problem's metrics, the reference in the last
@@ -242,9 +242,9 @@ sv::BodyPredicate<Dim> inside_bodies(const sv::BoundarySpec<Dim>& boundary) {
 // mass out through them (p2 8% low). Upper faces only: nodes are laid from box.lo, which must
 // not move.
 template <int Dim>
-sv::WallSpec<Dim> regularization_domain(const PreparedCase<Dim>& prepared,
+sv::BoxFaces<Dim> regularization_domain(const PreparedCase<Dim>& prepared,
                                         const sv::Simulation<Dim>& sim) {
-  sv::WallSpec<Dim> domain = sim.boundary();
+  sv::BoxFaces<Dim> domain = sim.box_faces();
   if (prepared.boundary.inflow) {
     const auto& plan = *prepared.regularization;
     const double coarse = plan.levels.h0 / plan.levels.eta;
@@ -365,7 +365,7 @@ void record_finished_run(const sv::Simulation<Dim>& sim, const Regularization<Di
   run["steps"] = sim.state().step;
   run["particle_steps"] = particle_steps;
   run["final_particles"] = sim.n_real();
-  if (sim.boundaries().open()) {
+  if (sim.boundary_spec().open()) {
     const auto f = sim.net_flux();
     run["open_boundaries"] = {{"joined", sim.particles_joined()},
                               {"removed", sim.particles_removed()},
@@ -414,9 +414,9 @@ void write_outcome(RunOutcome& outcome, const CaseSettings& s, std::size_t parti
   if (outcome.ok) {
     for (auto& r : outcome.errors) r.wall_s = run["wall_s"];
     write_errors_files(outcome.folder, outcome.errors);
-    write_file_atomically(outcome.folder / "metrics.json", outcome.metrics.dump(1) + "\n");
+    sv::write_file_atomically(outcome.folder / "metrics.json", outcome.metrics.dump(1) + "\n");
   }
-  write_file_atomically(outcome.folder / "run.json", run.dump(1) + "\n");
+  sv::write_file_atomically(outcome.folder / "run.json", run.dump(1) + "\n");
   outcome.summary = summary_text(outcome, s, particles);
 }
 

@@ -69,7 +69,7 @@ class UniformFlow final : public AnyDimensionProblem<UniformFlow> {
     out.lattices = {lattice.geometry};
     std::array<sv::FaceKind, Dim> faces;
     faces.fill(sv::FaceKind::periodic);
-    out.boundary = sv::WallSpec<Dim>::with_axes(lattice.geometry.lo, lattice.geometry.hi, faces);
+    out.boundary = sv::BoxFaces<Dim>::with_axes(lattice.geometry.lo, lattice.geometry.hi, faces);
     return out;
   }
 

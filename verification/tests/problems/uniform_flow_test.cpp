@@ -35,7 +35,7 @@ TEST(UniformFlow, PreparesTheLatticeItsCaseFileDescribes) {
   EXPECT_EQ(c.settings.problem, "uniform_flow");
   ASSERT_EQ(c.initial.particles.size(), 32u);  // length 1 at resolution 32
   EXPECT_EQ(c.initial.particles.v[7][0], 0.5);
-  EXPECT_TRUE(c.boundary.walls.box.periodic[0]);
+  EXPECT_TRUE(c.boundary.box_faces.box.periodic[0]);
   EXPECT_FALSE(c.boundary.open());
 }
 

@@ -73,8 +73,8 @@ sv::InitialConditions<2> flow_initial_state(const FlowGeometry& g, const sv::Sch
   }
   out.gamma = g.gamma;
   out.lattices = {lattice.geometry};
-  sv::WallSpec<2> walls =
-      sv::WallSpec<2>::with_axes(lo, hi, {sv::FaceKind::open, sv::FaceKind::open});
+  sv::BoxFaces<2> walls =
+      sv::BoxFaces<2>::with_axes(lo, hi, {sv::FaceKind::open, sv::FaceKind::open});
   walls.faces[1][1] = top_face;
   out.boundary = walls;
   return out;
@@ -94,7 +94,7 @@ sv::OutflowSpec<2> flow_exit(const FlowGeometry& g, int axis, double face) {
 sv::BoundarySpec<2> flow_boundaries(const FlowGeometry& g, const CaseSettings& s,
                                     const sv::InitialConditions<2>& initial) {
   sv::BoundarySpec<2> b;
-  b.walls = initial.boundary;
+  b.box_faces = initial.boundary;
   const double cs = std::sqrt(g.gamma * g.p1 / g.rho1);
   const double u = g.p1 / ((g.gamma - 1.0) * g.rho1);
   const double speed = g.mach * cs;
