@@ -46,3 +46,13 @@ add_subdirectory(verification)
 add_subdirectory(perf)
 add_subdirectory(reports)
 add_subdirectory(testing/fuzz)
+
+# The module graph drawn from the includes: arrows only inward, no cycles (docs/architecture.md).
+add_test(NAME layout.includes_point_inward
+         COMMAND ${SHOCKBENCH_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check-includes ${PROJECT_SOURCE_DIR})
+set_tests_properties(layout.includes_point_inward PROPERTIES LABELS unit)
+# The check itself can fail: a fixture with a cycle and an outward arrow must be refused.
+add_test(NAME layout.include_check_refuses_a_cycle
+         COMMAND ${SHOCKBENCH_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check-includes
+                 ${PROJECT_SOURCE_DIR}/testing/include-check)
+set_tests_properties(layout.include_check_refuses_a_cycle PROPERTIES LABELS unit WILL_FAIL TRUE)

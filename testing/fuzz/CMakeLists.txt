@@ -34,6 +34,7 @@ if(SHOCKBENCH_FUZZ)
              COMMAND fuzz_${target} -max_total_time=60 -timeout=10 -rss_limit_mb=2048
                      -artifact_prefix=${CMAKE_BINARY_DIR}/fuzz-findings/${target}-
                      ${work} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
-    set_tests_properties(fuzz.${target} PROPERTIES LABELS slow TIMEOUT 300)
+    set_tests_properties(fuzz.${target} PROPERTIES LABELS slow TIMEOUT 300 ENVIRONMENT
+                         LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp)
   endforeach()
 endif()

@@ -163,8 +163,12 @@ const std::vector<Field>& fields() {
          {}});
     t.push_back(choice_field("kernel", &Scheme::kernel, kernel_names(), parse_kernel,
                              "the smoothing kernel"));
-    t.push_back(number_field("eta", &Scheme::eta, "> 0", positive,
-                             "h over the mean particle spacing, h = eta (m/rho)^(1/d)"));
+    // Past 4 every particle would see thousands of neighbours in 3D (and the set-up's lattice
+    // sums a lattice that wide): no variant is meant that way, so it is a mistake.
+    t.push_back(number_field(
+        "eta", &Scheme::eta, "in (0, 4]",
+        [](double v, const Scheme&) { return v > 0.0 && v <= 4.0; },
+        "h over the mean particle spacing, h = eta (m/rho)^(1/d)"));
     t.push_back(choice_field("smoothing", &Scheme::smoothing, allowed_names(smoothing_names),
                              parse_smoothing_mode, "how h is found"));
     t.push_back(number_field(

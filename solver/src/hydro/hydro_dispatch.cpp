@@ -3,9 +3,9 @@
 
 #include "hydro/force_loops.hpp"
 
+#include <shockbench/solver/core/kernel_type.hpp>
 #include <shockbench/solver/hydro/density.hpp>
 #include <shockbench/solver/hydro/forces.hpp>
-#include <shockbench/solver/kernels/kernel_type.hpp>
 
 namespace shockbench::solver {
 

@@ -317,7 +317,7 @@ void CellList<Dim>::scatter_by_cell(std::size_t runs) {
   sorted_ = identity;
   // Visit particles in index order when consecutive ones mostly share a cell (runs of four or
   // more on average, e.g. sorted by cell a while ago): a gather per run is then cheaper than
-  // copying the rows into order (measured: not so for the runs of ~2.4 of a 3D lattice order).
+  // copying the rows into order; for shorter runs, as in a lattice's own order, it is not.
   input_order_ = sorted_ || 4 * runs <= n;
 }
 

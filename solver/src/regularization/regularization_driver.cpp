@@ -8,8 +8,8 @@
 
 #include <shockbench/solver/levels/level_grading.hpp>
 #include <shockbench/solver/neighbours/cell_list.hpp>
+#include <shockbench/solver/regularization/lattice_sampling.hpp>
 #include <shockbench/solver/regularization/regularization_driver.hpp>
-#include <shockbench/solver/setups/lattice_sampling.hpp>
 
 namespace shockbench::solver {
 namespace {

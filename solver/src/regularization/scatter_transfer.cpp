@@ -63,11 +63,10 @@ NodeFields<Dim> scatter_transfer(const ParticleSet<Dim>& old, const LevelNodes<D
           const Vec<Dim> image = reflect_point(old.x[j], by_particle.pattern[s], box);
           const Vec<Dim> d = box.separation(nodes.x[k], image);
           const double h_k = h_of_level[nodes.level[k]];
-          // M4' on the coarser of the two spacings. On the node's own spacing a particle near a
-          // level jump spread its mass over the two levels' nodes with kernels of two widths, and
-          // a uniform state across the jump changed by 30% per regularization (2% this way,
-          // regularize_on_lattice_test); repeated every few steps, that error was what the
-          // refinement indicator flagged until the whole Sedov box was fine (rsph-levels).
+          // M4' on the coarser of the two spacings: on the node's own spacing a particle near a
+          // level jump spreads its mass over the two levels' nodes with kernels of two widths,
+          // which disturbs a uniform state across the jump at every regularization until the
+          // refinement indicator flags it (docs/design-notes.md; regularize_on_lattice_test).
           weight[s] = nodes.volume[k]
                       * (use_m4 ? m4prime_weight<Dim>(d, std::max(h_k, old.h[j]) / levels.eta)
                                 : transfer_kernel<K>(smoothing, d.norm(), old.h[j], h_k));

@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <shockbench/solver/boundaries/box_walls.hpp>
+#include <shockbench/solver/core/lattice.hpp>
 #include <shockbench/solver/kernels/kernel.hpp>
 #include <shockbench/solver/neighbours/brute_force_search.hpp>
-#include <shockbench/solver/setups/lattice.hpp>
 #include <shockbench/testing/close_to.hpp>
 
 namespace shockbench::solver {

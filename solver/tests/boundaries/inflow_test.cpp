@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <shockbench/solver/boundaries/inflow.hpp>
-#include <shockbench/solver/setups/lattice.hpp>
+#include <shockbench/solver/core/lattice.hpp>
 #include <shockbench/testing/close_to.hpp>
 
 namespace shockbench::solver {

@@ -19,7 +19,7 @@
 #include <shockbench/solver/boundaries/inflow.hpp>
 #include <shockbench/solver/boundaries/outflow.hpp>
 #include <shockbench/solver/boundaries/polygon_walls.hpp>
-#include <shockbench/solver/setups/lattice.hpp>
+#include <shockbench/solver/core/lattice.hpp>
 #include <shockbench/testing/close_to.hpp>
 
 namespace shockbench::solver {

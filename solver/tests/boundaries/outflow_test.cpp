@@ -13,7 +13,7 @@
 
 #include <shockbench/solver/boundaries/inflow.hpp>
 #include <shockbench/solver/boundaries/outflow.hpp>
-#include <shockbench/solver/setups/lattice.hpp>
+#include <shockbench/solver/core/lattice.hpp>
 #include <shockbench/testing/close_to.hpp>
 
 namespace shockbench::solver {

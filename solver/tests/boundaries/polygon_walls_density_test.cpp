@@ -26,7 +26,7 @@
 #include <gtest/gtest.h>
 
 #include <shockbench/solver/boundaries/polygon_walls.hpp>
-#include <shockbench/solver/setups/lattice.hpp>
+#include <shockbench/solver/core/lattice.hpp>
 #include <shockbench/testing/close_to.hpp>
 
 namespace shockbench::solver {

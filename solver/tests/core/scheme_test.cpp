@@ -35,8 +35,9 @@ TEST(Scheme, DefaultsAreValid) {
 TEST(Scheme, ValidateNamesTheParameterAndItsRange) {
   expect_rejected([](Scheme& s) { s.cfl = 0.0; }, "cfl", "in (0, 1)");
   expect_rejected([](Scheme& s) { s.cfl = 1.0; }, "cfl", "in (0, 1)");
-  expect_rejected([](Scheme& s) { s.eta = 0.0; }, "eta", "> 0");
-  expect_rejected([](Scheme& s) { s.eta = -1.0; }, "eta", "> 0");
+  expect_rejected([](Scheme& s) { s.eta = 0.0; }, "eta", "in (0, 4]");
+  expect_rejected([](Scheme& s) { s.eta = -1.0; }, "eta", "in (0, 4]");
+  expect_rejected([](Scheme& s) { s.eta = 3.1e9; }, "eta", "in (0, 4]");
   expect_rejected([](Scheme& s) { s.alpha = -0.1; }, "alpha", ">= 0");
   expect_rejected([](Scheme& s) { s.beta = -1.0; }, "beta", ">= 0");
   expect_rejected([](Scheme& s) { s.gamma = 1.0; }, "gamma", "> 1");

@@ -8,9 +8,9 @@
 #include "support/regularization_test_util.hpp"
 #include <gtest/gtest.h>
 
+#include <shockbench/solver/core/diagnostics.hpp>
 #include <shockbench/solver/levels/level_regions.hpp>
 #include <shockbench/solver/regularization/regularize.hpp>
-#include <shockbench/solver/stepping/diagnostics.hpp>
 #include <shockbench/testing/close_to.hpp>
 
 namespace shockbench::solver {

@@ -15,9 +15,9 @@
 
 #include <shockbench/solver/boundaries/boundary_spec.hpp>
 #include <shockbench/solver/boundaries/corner_fix.hpp>
+#include <shockbench/solver/core/lattice.hpp>
 #include <shockbench/solver/io/restart.hpp>
 #include <shockbench/solver/io/snapshot.hpp>
-#include <shockbench/solver/setups/lattice.hpp>
 #include <shockbench/solver/stepping/simulation.hpp>
 #include <shockbench/testing/close_to.hpp>
 

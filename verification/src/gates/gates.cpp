@@ -60,11 +60,24 @@ std::vector<Gate> parse_gates(const std::string& text, const std::string& source
   std::vector<Gate> gates;
   for (const auto& node : root) {
     Gate g;
-    const std::string where =
-        source + ": gate " + (node["id"] ? node["id"].as<std::string>() : "?");
-    if (!node.IsMap()) throw ParameterError(where + ": must be a map of keys");
+    // A list item that is not a map has no id to name it by: its position does.
+    if (!node.IsMap()) {
+      throw ParameterError(source + ": gate " + std::to_string(gates.size() + 1)
+                           + " of the list is not a map of keys (id, case, dim, ...)");
+    }
+    std::string where = source + ": gate ?";
+    try {
+      if (node["id"]) where = source + ": gate " + node["id"].as<std::string>();
+    } catch (const YAML::Exception&) {
+      throw ParameterError(where + ": id must be a single name");
+    }
     for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
+      std::string key;
+      try {
+        key = entry.first.as<std::string>();
+      } catch (const YAML::Exception&) {
+        throw ParameterError(where + ": a key is not a name");
+      }
       if (std::find(kGateKeys.begin(), kGateKeys.end(), key) == kGateKeys.end()) {
         std::string allowed;
         for (const char* k : kGateKeys) allowed += (allowed.empty() ? "" : ", ") + std::string(k);

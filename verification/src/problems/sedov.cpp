@@ -31,10 +31,9 @@ class Sedov final : public AnyDimensionProblem<Sedov> {
     const CaseSettings& s = c.settings;
     sv::SedovParams q;
     q.resolution = s.resolution;
-    // A particle at the origin needs an odd row count (25 at resolution 24, spacing 1/25), while
-    // the regularization lattice has 1 / resolution: transferred onto it, the uniform gas beat
-    // against it (masses off by up to 30% a quarter of the box out) and the refinement indicator
-    // flagged the whole box. Regularized runs start on that lattice itself (even count, the
+    // A particle at the origin needs an odd row count, while the regularization lattice has
+    // spacing 1 / resolution: transferred onto it, the uniform gas would beat against it
+    // (docs/design-notes.md). Regularized runs start on that lattice itself (an even count, the
     // origin between particles).
     if (c.regularization) q.centre = sv::LatticeCentre::origin_between_particles;
     q.gamma = s.scheme.gamma;

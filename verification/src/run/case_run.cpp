@@ -236,11 +236,10 @@ sv::BodyPredicate<Dim> inside_bodies(const sv::BoundarySpec<Dim>& boundary) {
 // The box the regularization lattice fills. Past the exit the stream is aimed at (the outflow
 // face across the inflow's axis) the lattice reaches 3 coarse spacings beyond the deletion
 // plane, so that mass flowing out can land beyond it and be removed at the next transfer. A
-// lattice ending at the plane scatters it back in (the scatter spreads each particle over ~2
-// cells), and the flow piled up until an oblique shock stood at 72 deg. The other exits (a
-// mostly tangential stream) keep the box: extended, the scatter bled the tangential stream's
-// mass out through them (p2 8% low). Upper faces only: nodes are laid from box.lo, which must
-// not move.
+// lattice ending at the plane would scatter it back in (the scatter spreads each particle over
+// about two cells) and pile the flow up. The other exits (a mostly tangential stream) keep the
+// box: extended, the scatter would bleed the tangential stream's mass out through them. Upper
+// faces only: nodes are laid from box.lo, which must not move.
 template <int Dim>
 sv::BoxFaces<Dim> regularization_domain(const PreparedCase<Dim>& prepared,
                                         const sv::Simulation<Dim>& sim) {

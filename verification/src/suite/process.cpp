@@ -59,9 +59,8 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
     throw std::runtime_error(std::string("run_process: pipe: ") + std::strerror(errno));
   }
   // What we wrote before the child starts must come out before what it writes: the child
-  // shares our standard output and error, and exec discards its copy of our buffers. Without
-  // this, a summary written to a file or pipe (fully buffered) came out after the report
-  // script's lines, cut mid-line where the buffer was full. std::cout has a buffer of its own
+  // shares our standard output and error, and exec discards its copy of our buffers, so a
+  // buffered summary would come out after the child's lines. std::cout has a buffer of its own
   // only when it is not synchronized with stdio; std::cerr is unit-buffered.
   std::cout.flush();
   std::fflush(nullptr);

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <shockbench/reference/oblique_shock.hpp>
-#include <shockbench/solver/setups/lattice.hpp>
+#include <shockbench/solver/core/lattice.hpp>
 #include <shockbench/testing/close_to.hpp>
 #include <shockbench/verification/problems/flow/flow_metrics.hpp>
 

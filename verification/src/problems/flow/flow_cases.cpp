@@ -1,7 +1,7 @@
 #include <cmath>
 
-#include <shockbench/solver/kernels/kernel_type.hpp>
-#include <shockbench/solver/setups/lattice.hpp>
+#include <shockbench/solver/core/kernel_type.hpp>
+#include <shockbench/solver/core/lattice.hpp>
 #include <shockbench/verification/problems/case_setup.hpp>
 #include <shockbench/verification/problems/flow/flow_cases.hpp>
 #include <shockbench/verification/problems/flow/flow_metrics.hpp>

@@ -5,7 +5,7 @@
 
 #include <cstddef>
 
-#include <shockbench/solver/stepping/diagnostics.hpp>
+#include <shockbench/solver/core/diagnostics.hpp>
 
 namespace shockbench::solver {
 

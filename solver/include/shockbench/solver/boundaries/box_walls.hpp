@@ -9,8 +9,8 @@
 // components of v and a normal to each mirroring face reversed. On a cubic lattice whose faces
 // lie halfway between rows (lattice.hpp) the ghosts continue the lattice exactly, so summation
 // densities at the wall equal the interior ones. Close-packed lattices are not mirror-symmetric
-// about a plane between rows: in 2D the wall-density error is ~0.1% for a wall normal to axis 1
-// (between hexagonal rows) but ~2-3% for a wall normal to axis 0 (box_walls_test).
+// about a plane between rows, so their wall densities carry a small error, larger for a wall
+// normal to axis 0 than for one between hexagonal rows (box_walls_test bounds both).
 //
 // Layout: ghosts are stored after the n_real real particles, in the same ParticleSet, ordered by
 // parent index and then by reflection pattern (deterministic). Ghost ids are negative and unique:

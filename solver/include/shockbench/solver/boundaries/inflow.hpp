@@ -72,9 +72,9 @@
 #include <vector>
 
 #include <shockbench/solver/boundaries/boundary_flux.hpp>
+#include <shockbench/solver/core/lattice.hpp>
 #include <shockbench/solver/core/particle_set.hpp>
 #include <shockbench/solver/kernels/cubic_spline.hpp>
-#include <shockbench/solver/setups/lattice.hpp>
 
 namespace shockbench::solver {
 

@@ -27,11 +27,9 @@
 // Departures (spec.departure_mach >= 0). The shifted copies continue a distribution exactly
 // only when L is a multiple of its row period along the axis. Behind a shock the rows are closer
 // (or oblique), the copies' rows then sit at the fixed offset L mod period from the stream's own,
-// and the particles at the plane see a permanent seam: 28% off in density for a stream squeezed
-// to 0.7 of the lattice spacing (outflow_test). Through a supersonic exit that only disturbs the
-// margin; through one whose normal speed is subsonic (the wedge's top exit: normal Mach 0.70 at
-// theta = 30 deg) it propagates upstream, and there it piled the flow up until the shock stood
-// 4.7 deg too steep. A departing particle, one that crosses the deletion plane at a normal speed
+// and the particles at the plane see a permanent seam (outflow_test). Through a supersonic exit
+// that only disturbs the margin; through one whose normal speed is subsonic it travels upstream
+// and moves the shock (docs/design-notes.md, the flow cases). A departing particle, one that crosses the deletion plane at a normal speed
 // of at least departure_mach times its sound speed, therefore stays as a ghost: it moves on along
 // x(t) = x_d + v (t - t_d) with every other field frozen, until it is L beyond the plane (or
 // enters a body or crosses a box wall: the driver's accept). The layer beyond the plane is then

@@ -27,11 +27,10 @@
 //                            each segment's line of particles beyond the segment's end fill the
 //                            region below the corner, rule (2) splitting it along the bisector.
 //   walls cutting the lattice (inclined, or off the rows): particles sit at every distance from
-//                            the wall, and one very close to it meets its own image: density
-//                            errors up to 30% and normal accelerations up to 0.6 (no ghosts:
-//                            1.1-1.3); at the wedge's corners up to 15% and 0.6, at the corners
-//                            of a square standing on a corner (45 deg walls) 43% and 0.9. That
-//                            is the cut lattice's error, which aligned rows remove.
+//                            the wall, and one very close to it meets its own image, so density
+//                            and normal acceleration are off near the wall (still far less than
+//                            with no ghosts; polygon_walls_density_test bounds them). That is
+//                            the cut lattice's error, which aligned rows remove.
 // Each corner kind above tiles the body near the corner exactly once in the continuum sense
 // (polygon_walls_test: each body point near a corner is the image of exactly one fluid point).
 // Acute concave corners (fluid angle < 90 deg) would need the images of the whole reflection

@@ -37,7 +37,7 @@
 #include <utility>
 #include <vector>
 
-#include <shockbench/solver/kernels/kernel_type.hpp>
+#include <shockbench/solver/core/kernel_type.hpp>
 
 namespace shockbench::solver {
 

@@ -9,9 +9,9 @@
 #include <cmath>
 #include <cstddef>
 
+#include <shockbench/solver/core/kernel_type.hpp>
 #include <shockbench/solver/core/particle_set.hpp>
 #include <shockbench/solver/core/scheme.hpp>
-#include <shockbench/solver/kernels/kernel_type.hpp>
 
 namespace shockbench::solver {
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include <shockbench/solver/core/box.hpp>
+#include <shockbench/solver/core/kernel_type.hpp>
 #include <shockbench/solver/core/particle_set.hpp>
-#include <shockbench/solver/kernels/kernel_type.hpp>
 #include <shockbench/solver/levels/level_regions.hpp>
 #include <shockbench/solver/levels/levels.hpp>
 #include <shockbench/solver/neighbours/neighbour_list.hpp>

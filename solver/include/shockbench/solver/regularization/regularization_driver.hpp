@@ -23,13 +23,13 @@
 #include <cstdint>
 #include <string_view>
 
+#include <shockbench/solver/core/diagnostics.hpp>
 #include <shockbench/solver/levels/level_regions.hpp>
 #include <shockbench/solver/levels/levels.hpp>
 #include <shockbench/solver/levels/refinement.hpp>
 #include <shockbench/solver/regularization/level_nodes.hpp>
 #include <shockbench/solver/regularization/regularization_trigger.hpp>
 #include <shockbench/solver/regularization/regularize.hpp>
-#include <shockbench/solver/stepping/diagnostics.hpp>
 #include <shockbench/solver/stepping/simulation.hpp>
 
 namespace shockbench::solver {

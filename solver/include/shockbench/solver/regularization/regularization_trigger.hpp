@@ -17,8 +17,8 @@
 #include <vector>
 
 #include <shockbench/solver/core/box.hpp>
+#include <shockbench/solver/core/kernel_type.hpp>
 #include <shockbench/solver/core/particle_set.hpp>
-#include <shockbench/solver/kernels/kernel_type.hpp>
 #include <shockbench/solver/neighbours/neighbour_list.hpp>
 
 namespace shockbench::solver {

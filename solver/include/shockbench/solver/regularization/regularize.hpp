@@ -50,8 +50,8 @@
 // the nodes, so a field already on the lattice is not filtered (the SPH kernels smooth it at
 // every regularization); its negative lobes can undershoot at jumps: where a node would get
 // m < 0 or u < 0 the old particles reaching it spread by the SPH kernel instead (counted). At a
-// level jump the own-h scatter changes a uniform state on the lattice by up to 18-20% in mass, the
-// pair kernels by 3-5% (2D, cubic, eta 1.2-2; regularize_on_lattice_test). The pair search reaches
+// level jump the own-h scatter changes a uniform state on the lattice several times more than the
+// pair kernels do (regularize_on_lattice_test), hence the pair kernels. The pair search reaches
 // support * max(h_j, h_k).
 //
 // Both: x_k = y_k, level_k from the node, h_k = h_0 2^-level, Omega = 1, fresh ids
@@ -77,12 +77,12 @@
 #include <string_view>
 
 #include <shockbench/solver/boundaries/box_faces.hpp>
+#include <shockbench/solver/core/diagnostics.hpp>
+#include <shockbench/solver/core/kernel_type.hpp>
 #include <shockbench/solver/core/particle_set.hpp>
-#include <shockbench/solver/kernels/kernel_type.hpp>
 #include <shockbench/solver/levels/levels.hpp>
 #include <shockbench/solver/regularization/level_nodes.hpp>
 #include <shockbench/solver/regularization/node_pairs.hpp>
-#include <shockbench/solver/stepping/diagnostics.hpp>
 
 namespace shockbench::solver {
 

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include <shockbench/solver/boundaries/box_faces.hpp>
+#include <shockbench/solver/core/lattice.hpp>
 #include <shockbench/solver/core/particle_set.hpp>
 #include <shockbench/solver/kernels/kernel.hpp>
-#include <shockbench/solver/setups/lattice.hpp>
 
 namespace shockbench::solver {
 

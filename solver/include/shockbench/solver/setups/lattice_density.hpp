@@ -4,8 +4,8 @@
 // h = 1.2 dx in 1D), a bias that does not shrink with resolution at fixed eta. Initial conditions
 // that scale the particle masses by 1/S start with SPH's own density equal to the state's.
 
-#include <shockbench/solver/kernels/kernel_type.hpp>
-#include <shockbench/solver/setups/lattice.hpp>
+#include <shockbench/solver/core/kernel_type.hpp>
+#include <shockbench/solver/core/lattice.hpp>
 
 namespace shockbench::solver {
 

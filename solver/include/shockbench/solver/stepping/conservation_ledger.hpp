@@ -9,8 +9,8 @@
 #include <vector>
 
 #include <shockbench/solver/boundaries/boundary_flux.hpp>
+#include <shockbench/solver/core/diagnostics.hpp>
 #include <shockbench/solver/core/particle_set.hpp>
-#include <shockbench/solver/stepping/diagnostics.hpp>
 #include <shockbench/solver/stepping/run_state.hpp>
 
 namespace shockbench::solver {

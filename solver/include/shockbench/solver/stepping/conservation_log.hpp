@@ -15,7 +15,7 @@
 #include <fstream>
 #include <string>
 
-#include <shockbench/solver/stepping/diagnostics.hpp>
+#include <shockbench/solver/core/diagnostics.hpp>
 
 namespace shockbench::solver {
 

@@ -50,13 +50,13 @@
 #include <vector>
 
 #include <shockbench/solver/boundaries/boundary_spec.hpp>
+#include <shockbench/solver/core/diagnostics.hpp>
 #include <shockbench/solver/core/particle_set.hpp>
 #include <shockbench/solver/core/scheme.hpp>
 #include <shockbench/solver/hydro/density.hpp>
 #include <shockbench/solver/hydro/forces.hpp>
 #include <shockbench/solver/stepping/boundary_blocks.hpp>
 #include <shockbench/solver/stepping/conservation_ledger.hpp>
-#include <shockbench/solver/stepping/diagnostics.hpp>
 #include <shockbench/solver/stepping/integrator.hpp>
 #include <shockbench/solver/stepping/integrator_scratch.hpp>
 #include <shockbench/solver/stepping/neighbour_list_lifetime.hpp>
@@ -70,10 +70,9 @@ struct SimulationOptions {
   double dt_max = 1e30;  // cap on the time step (e.g. output spacing / 2)
   // Outflow removals wait for a rebuild the lists need anyway (exchange_open_boundaries() in
   // simulation.cpp). Off: every particle beyond an exit plane is removed at the start of the
-  // next step. Runs that regularize turn it off: with waiting particles transferred onto the
-  // lattice the wedge's plateau under rsph came out -2.7% instead of -0.5% (resolution 50; not
-  // explained). A case can turn it off (Run: defer_removals); the wedge's case file does, and
-  // says why.
+  // next step. Runs that regularize turn it off, because waiting particles transferred onto the
+  // lattice spoil the plateau behind an exit (docs/design-notes.md). A case can turn it off
+  // (Run: defer_removals); the wedge's case file does, and says why.
   bool defer_removals = true;
 };
 

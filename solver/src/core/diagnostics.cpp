@@ -2,7 +2,7 @@
 #include <sstream>
 #include <utility>
 
-#include <shockbench/solver/stepping/diagnostics.hpp>
+#include <shockbench/solver/core/diagnostics.hpp>
 
 namespace shockbench::solver {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include <shockbench/solver/kernels/kernel_type.hpp>
+#include <shockbench/solver/core/kernel_type.hpp>
 
 namespace shockbench::solver {
 namespace {

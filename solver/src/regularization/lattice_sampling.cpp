@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include <shockbench/solver/setups/lattice_sampling.hpp>
+#include <shockbench/solver/regularization/lattice_sampling.hpp>
 
 namespace shockbench::solver {
 

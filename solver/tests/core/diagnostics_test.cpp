@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include <shockbench/solver/stepping/diagnostics.hpp>
+#include <shockbench/solver/core/diagnostics.hpp>
 #include <shockbench/testing/close_to.hpp>
 
 namespace shockbench::solver {

@@ -3,7 +3,7 @@
 
 #include "core/enum_names.hpp"
 
-#include <shockbench/solver/kernels/kernel_type.hpp>
+#include <shockbench/solver/core/kernel_type.hpp>
 
 namespace shockbench::solver {
 

@@ -5,7 +5,7 @@
 
 #include "core/enum_names.hpp"
 
-#include <shockbench/solver/setups/lattice.hpp>
+#include <shockbench/solver/core/lattice.hpp>
 
 namespace shockbench::solver {
 

@@ -1,0 +1,2 @@
+// Fixture: alpha uses beta.
+#include "beta/b.hpp"

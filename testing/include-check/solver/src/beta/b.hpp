@@ -1,0 +1,2 @@
+// Fixture: beta uses alpha, closing a cycle.
+#include "alpha/a.hpp"
