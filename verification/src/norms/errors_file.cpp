@@ -2,9 +2,9 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/verification/config/number_text.hpp>
 #include <shockbench/verification/norms/errors_file.hpp>
-#include <shockbench/solver/io/atomic_write.hpp>
 
 namespace shockbench::verification {
 namespace {

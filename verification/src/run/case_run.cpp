@@ -8,13 +8,13 @@
 
 #include <omp.h>
 
+#include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/solver/io/snapshot.hpp>
 #include <shockbench/solver/io/snapshot_reference.hpp>
 #include <shockbench/solver/io/xdmf.hpp>
 #include <shockbench/solver/stepping/conservation_log.hpp>
 #include <shockbench/verification/config/build_info.hpp>
 #include <shockbench/verification/norms/case_norms.hpp>
-#include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/verification/run/case_run.hpp>
 #include <shockbench/verification/run/progress.hpp>
 

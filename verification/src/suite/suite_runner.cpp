@@ -7,8 +7,8 @@
 #include <sstream>
 #include <thread>
 
-#include <shockbench/verification/config/number_text.hpp>
 #include <shockbench/solver/io/atomic_write.hpp>
+#include <shockbench/verification/config/number_text.hpp>
 #include <shockbench/verification/run/run_cache.hpp>
 #include <shockbench/verification/suite/process.hpp>
 #include <shockbench/verification/suite/suite_runner.hpp>

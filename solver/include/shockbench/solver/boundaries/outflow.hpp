@@ -29,16 +29,16 @@
 // (or oblique), the copies' rows then sit at the fixed offset L mod period from the stream's own,
 // and the particles at the plane see a permanent seam (outflow_test). Through a supersonic exit
 // that only disturbs the margin; through one whose normal speed is subsonic it travels upstream
-// and moves the shock (docs/design-notes.md, the flow cases). A departing particle, one that crosses the deletion plane at a normal speed
-// of at least departure_mach times its sound speed, therefore stays as a ghost: it moves on along
-// x(t) = x_d + v (t - t_d) with every other field frozen, until it is L beyond the plane (or
-// enters a body or crosses a box wall: the driver's accept). The layer beyond the plane is then
-// the stream itself, with no seam whatever its spacing (to round-off, outflow_test). Only the
-// parents slower than that (flow along the face, a region at rest) get copies, and where the
-// stream departs they get none. A subsonic departure can take the pressure of a given far field
-// (spec.far_pressure): the one characteristic that enters through a subsonic exit carries it.
-// The departed are state outside the particle set: a bit-for-bit restart passes them back
-// (departed_state, restore_departed).
+// and moves the shock (docs/design-notes.md, the flow cases). A departing particle, one that
+// crosses the deletion plane at a normal speed of at least departure_mach times its sound speed,
+// therefore stays as a ghost: it moves on along x(t) = x_d + v (t - t_d) with every other field
+// frozen, until it is L beyond the plane (or enters a body or crosses a box wall: the driver's
+// accept). The layer beyond the plane is then the stream itself, with no seam whatever its spacing
+// (to round-off, outflow_test). Only the parents slower than that (flow along the face, a region at
+// rest) get copies, and where the stream departs they get none. A subsonic departure can take the
+// pressure of a given far field (spec.far_pressure): the one characteristic that enters through a
+// subsonic exit carries it. The departed are state outside the particle set: a bit-for-bit restart
+// passes them back (departed_state, restore_departed).
 //
 // Initial particles should fill the margin too, up to the deletion plane, with the margin a whole
 // number of rows: a lattice that stops short of the plane leaves a gap between its last row and
