@@ -62,11 +62,14 @@ shockbench_tests(verification ${CMAKE_CURRENT_SOURCE_DIR} shockbench_verificatio
 # The program's command-line tests (app/tests) run the built program; perf/'s test records make
 # the history it reads.
 shockbench_tests(app ${CMAKE_CURRENT_SOURCE_DIR}/app shockbench_verification shockbench_perf)
-if(TARGET app_unit_tests)
-  target_include_directories(app_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/perf/tests)
-endif()
+foreach(target IN ITEMS app_unit_tests app_regression_tests)
+  if(TARGET ${target})
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/perf/tests)
+  endif()
+endforeach()
 foreach(target IN ITEMS verification_unit_tests verification_accuracy_tests
-               verification_regression_tests verification_slow_tests app_unit_tests)
+               verification_regression_tests verification_slow_tests app_unit_tests
+               app_regression_tests)
   if(TARGET ${target})
     add_dependencies(${target} shockbench)
     target_compile_definitions(${target} PRIVATE

@@ -42,6 +42,7 @@ void validate(const InflowSpec<Dim>& s) {
                     ">= kernel_support * h = " + std::to_string(s.kernel_support * h), s.depth);
   require_parameter(s.first_id >= 0, "InflowSpec.first_id", ">= 0", double(s.first_id));
   require_parameter(s.rows_joined >= 0, "InflowSpec.rows_joined", ">= 0", double(s.rows_joined));
+  require_parameter(s.rows_made >= 0, "InflowSpec.rows_made", ">= 0", double(s.rows_made));
   require_parameter(std::isfinite(s.start_time), "InflowSpec.start_time", "finite", s.start_time);
 }
 
@@ -82,7 +83,11 @@ InflowBuffer<Dim>::InflowBuffer(const InflowSpec<Dim>& spec) : spec_(spec) {
       if (keeps_grid_point<Dim>(g.type, index)) transverse_[parity].push_back(x);
     }
   }
-  extend_rows();
+  if (spec_.rows_made > 0) {
+    end_row_ = std::max(first_row_, spec_.rows_made);
+  } else {
+    extend_rows();
+  }
 }
 
 template <int Dim>

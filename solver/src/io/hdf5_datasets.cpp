@@ -148,6 +148,19 @@ void read_dataset(const Location& group, const std::string& name, void* data, hs
           "reading dataset " + path);
 }
 
+std::vector<double> read_double_dataset(const Location& group, const std::string& name) {
+  const std::string path = group.child(name);
+  const std::vector<hsize_t> shape = shape_of(open_dataset(group, name), path);
+  if (shape.size() != 1) throw std::runtime_error("dataset " + path + " is not one-dimensional");
+  Handle dset = open_dataset(group, name);
+  if (shape[0] > 0 && H5Dget_storage_size(dset.get()) < shape[0] * sizeof(double))
+    throw std::runtime_error("dataset " + path + " claims " + std::to_string(shape[0])
+                             + " values but stores fewer");
+  std::vector<double> values(shape[0]);
+  read_dataset(group, name, values.data(), shape[0], 0, H5T_NATIVE_DOUBLE);
+  return values;
+}
+
 void write_string_dataset(const Location& group, const std::string& name,
                           std::span<const std::string> values) {
   std::size_t size = 1;

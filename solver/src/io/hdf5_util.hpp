@@ -74,6 +74,9 @@ Handle write_dataset(const Location& group, const std::string& name, const void*
 // Reads into `data` (rows x cols elements), checking rank, shape and type class first.
 void read_dataset(const Location& group, const std::string& name, void* data, hsize_t rows,
                   hsize_t cols, hid_t mem_type);
+// A one-dimensional dataset of doubles, whatever its length; its storage must hold that length
+// (a corrupt shape cannot make the reader allocate more than the file holds).
+std::vector<double> read_double_dataset(const Location& group, const std::string& name);
 // Shape of a dataset: its dimensions (rank = size()).
 std::vector<hsize_t> dataset_shape(const Location& group, const std::string& name);
 

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -25,6 +26,32 @@ double optional_attribute(const AttributeList& list, const std::string& key) {
   return 0.0;
 }
 
+template <int Dim>
+void record_errors(AttributeList& a, const std::string& prefix, const ConservationErrors<Dim>& e) {
+  a.emplace_back(prefix + "Mass", e.mass);
+  for (int k = 0; k < Dim; ++k)
+    a.emplace_back(prefix + "Momentum" + std::to_string(k), e.momentum[k]);
+  a.emplace_back(prefix + "Energy", e.energy);
+}
+
+template <int Dim>
+ConservationErrors<Dim> read_errors(const AttributeList& a, const std::string& prefix) {
+  ConservationErrors<Dim> e;
+  e.mass = optional_attribute(a, prefix + "Mass");
+  for (int k = 0; k < Dim; ++k)
+    e.momentum[k] = optional_attribute(a, prefix + "Momentum" + std::to_string(k));
+  e.energy = optional_attribute(a, prefix + "Energy");
+  return e;
+}
+
+// A count stored as int64; a negative or fractional one is a corrupt file.
+std::size_t optional_count(const AttributeList& a, const std::string& key) {
+  const double v = optional_attribute(a, key);
+  if (!(v >= 0) || v != std::floor(v) || v > 9.0e15)
+    throw std::runtime_error("restart: /RunState " + key + " is not a count");
+  return std::size_t(v);
+}
+
 }  // namespace
 
 template <int Dim>
@@ -47,6 +74,7 @@ void record_run_state(const Simulation<Dim>& simulation, SnapshotMetadata<Dim>& 
   a.emplace_back("InitialThermal", initial.thermal);
   if (simulation.boundary_spec().open() || simulation.boundary_spec().corner_fix.options.enabled) {
     a.emplace_back("InflowRowsJoined", s.inflow_rows_joined);
+    a.emplace_back("InflowRowsMade", s.inflow_rows_made);
     a.emplace_back("NetMass", s.net_mass);
     for (int k = 0; k < Dim; ++k) {
       a.emplace_back("NetMomentum" + std::to_string(k), s.net_momentum[k]);
@@ -55,6 +83,14 @@ void record_run_state(const Simulation<Dim>& simulation, SnapshotMetadata<Dim>& 
     a.emplace_back("NetThermal", s.net_thermal);
     a.emplace_back("BoundaryWork", s.boundary_work);
   }
+  const RunTallies<Dim> t = simulation.tallies();
+  record_errors<Dim>(a, "Worst", t.worst);
+  record_errors<Dim>(a, "RemapDrift", t.remap_drift);
+  a.emplace_back("Remaps", std::int64_t(t.remaps));
+  a.emplace_back("NeighbourRebuilds", std::int64_t(t.neighbour_rebuilds));
+  a.emplace_back("ParticlesJoined", std::int64_t(t.particles_joined));
+  a.emplace_back("ParticlesRemoved", std::int64_t(t.particles_removed));
+  a.emplace_back("CornerFixEnergy", t.corner_fix_energy);
 }
 
 template <int Dim>
@@ -72,7 +108,8 @@ RestartState<Dim> restart_state(const SnapshotMetadata<Dim>& metadata) {
   r.initial.mass = attribute(a, "InitialMass");
   r.initial.kinetic = attribute(a, "InitialKinetic");
   r.initial.thermal = attribute(a, "InitialThermal");
-  r.state.inflow_rows_joined = std::int64_t(optional_attribute(a, "InflowRowsJoined"));
+  r.state.inflow_rows_joined = std::int64_t(optional_count(a, "InflowRowsJoined"));
+  r.state.inflow_rows_made = std::int64_t(optional_count(a, "InflowRowsMade"));
   r.state.net_mass = optional_attribute(a, "NetMass");
   for (int k = 0; k < Dim; ++k) {
     r.state.net_momentum[k] = optional_attribute(a, "NetMomentum" + std::to_string(k));
@@ -80,6 +117,13 @@ RestartState<Dim> restart_state(const SnapshotMetadata<Dim>& metadata) {
   r.state.net_kinetic = optional_attribute(a, "NetKinetic");
   r.state.net_thermal = optional_attribute(a, "NetThermal");
   r.state.boundary_work = optional_attribute(a, "BoundaryWork");
+  r.tallies.worst = read_errors<Dim>(a, "Worst");
+  r.tallies.remap_drift = read_errors<Dim>(a, "RemapDrift");
+  r.tallies.remaps = optional_count(a, "Remaps");
+  r.tallies.neighbour_rebuilds = optional_count(a, "NeighbourRebuilds");
+  r.tallies.particles_joined = optional_count(a, "ParticlesJoined");
+  r.tallies.particles_removed = optional_count(a, "ParticlesRemoved");
+  r.tallies.corner_fix_energy = optional_attribute(a, "CornerFixEnergy");
   return r;
 }
 

@@ -102,8 +102,15 @@ void read_provenance(const Location& root, SnapshotMetadata<Dim>& md) {
     if (name.rfind(snapshot_detail::departed_group, 0) == 0) continue;  // read_snapshot's
     hdf5::Handle object(H5Oopen(root.id, name.c_str(), H5P_DEFAULT), H5Oclose);
     if (!object.valid() || H5Iget_type(object.get()) != H5I_GROUP) continue;
-    md.extra_groups.push_back(
-        {name, hdf5::read_attributes(Location{object.get(), root.child(name)})});
+    const Location group{object.get(), root.child(name)};
+    AttributeGroup& extra = md.extra_groups.emplace_back();
+    extra.name = name;
+    extra.attributes = hdf5::read_attributes(group);
+    for (const auto& array : hdf5::link_names(group)) {
+      hdf5::Handle member(H5Oopen(group.id, array.c_str(), H5P_DEFAULT), H5Oclose);
+      if (!member.valid() || H5Iget_type(member.get()) != H5I_DATASET) continue;
+      extra.arrays.emplace_back(array, hdf5::read_double_dataset(group, array));
+    }
   }
 }
 

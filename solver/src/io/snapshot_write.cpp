@@ -46,6 +46,12 @@ void validate(const SnapshotMetadata<Dim>& md) {
       throw std::invalid_argument("extra group name '" + g.name + "' is reserved (departed sets)");
     if (!seen.insert(g.name).second)
       throw std::invalid_argument("extra group name '" + g.name + "' appears twice");
+    std::set<std::string> arrays;
+    for (const auto& [name, values] : g.arrays) {
+      if (name.empty() || name.find('/') != std::string::npos || !arrays.insert(name).second)
+        throw std::invalid_argument("array name '" + name + "' of extra group '" + g.name
+                                    + "' must be non-empty, unique and contain no '/'");
+    }
   }
 }
 
@@ -165,7 +171,12 @@ void write_provenance(const Location& root, const SnapshotMetadata<Dim>& md) {
   }
   for (const auto& extra : md.extra_groups) {
     hdf5::Handle g = hdf5::create_group(root, extra.name);
-    hdf5::write_attributes(Location{g.get(), root.child(extra.name)}, extra.attributes);
+    const Location group{g.get(), root.child(extra.name)};
+    hdf5::write_attributes(group, extra.attributes);
+    for (const auto& [name, values] : extra.arrays) {
+      hdf5::write_dataset(group, name, values.data(), values.size(), 0, H5T_IEEE_F64LE,
+                          H5T_NATIVE_DOUBLE);
+    }
   }
 }
 

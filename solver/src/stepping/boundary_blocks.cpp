@@ -10,13 +10,14 @@ namespace shockbench::solver {
 
 template <int Dim>
 void BoundaryBlocks<Dim>::open(BoundarySpec<Dim> spec, double time, std::int64_t rows_joined,
-                               std::size_t n_real) {
+                               std::int64_t rows_made, std::size_t n_real) {
   spec_ = std::move(spec);
   box_offset_ = n_real;
   if (spec_.inflow) {
     InflowSpec<Dim> in = *spec_.inflow;
     in.start_time = time;
     in.rows_joined = rows_joined;
+    in.rows_made = rows_made;
     buffer_.emplace(in);
   }
   for (const auto& o : spec_.outflows) outflows_.emplace_back(o);
@@ -113,6 +114,7 @@ OpenExchange<Dim> BoundaryBlocks<Dim>::exchange(ParticleSet<Dim>& particles, std
     in = buffer_->refill(particles, n_real);
     n_real += in.particles;
     result.inflow_rows_joined = buffer_->rows_joined();
+    result.inflow_rows_made = buffer_->rows_made();
   }
   if (n_real == 0) throw std::runtime_error("simulation: every particle left the domain");
   joined_ += in.particles;

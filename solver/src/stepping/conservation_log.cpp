@@ -1,3 +1,4 @@
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 
@@ -18,11 +19,12 @@ std::string ConservationLog<Dim>::header() {
 
 template <int Dim>
 ConservationLog<Dim>::ConservationLog(const std::filesystem::path& path,
-                                      const ConservedTotals<Dim>& initial)
+                                      const ConservedTotals<Dim>& initial,
+                                      std::string_view kept_rows)
     : path_(path), out_(path, std::ios::out | std::ios::trunc), initial_(initial) {
   if (!out_) throw std::runtime_error("conservation log: cannot open " + path.string());
   out_.precision(std::numeric_limits<double>::max_digits10);
-  out_ << header() << '\n' << std::flush;
+  out_ << header() << '\n' << kept_rows << std::flush;
   if (!out_) throw std::runtime_error("conservation log: cannot write " + path_.string());
 }
 
@@ -37,6 +39,30 @@ void ConservationLog<Dim>::record(std::int64_t step, double time, double dt,
   for (int k = 0; k < Dim; ++k) out_ << ',' << e.momentum[k];
   out_ << ',' << e.energy << '\n' << std::flush;
   if (!out_) throw std::runtime_error("conservation log: write to " + path_.string() + " failed");
+}
+
+template <int Dim>
+std::string ConservationLog<Dim>::rows_through(const std::filesystem::path& path,
+                                               std::int64_t last_step) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("conservation log " + path.string() + " cannot be read");
+  std::string line;
+  if (!std::getline(in, line) || line != header())
+    throw std::runtime_error("conservation log " + path.string() + " does not start with the "
+                             + std::to_string(Dim) + "D header");
+  std::string rows;
+  while (std::getline(in, line)) {
+    if (in.eof()) break;  // no newline after it: torn by a kill
+    char* end = nullptr;
+    const long long step = std::strtoll(line.c_str(), &end, 10);
+    if (end == line.c_str() || *end != ',')
+      throw std::runtime_error("conservation log " + path.string() + ": a row does not start "
+                               "with a step number");
+    if (step > last_step) break;
+    rows += line;
+    rows += '\n';
+  }
+  return rows;
 }
 
 template <int Dim>

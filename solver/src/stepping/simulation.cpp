@@ -40,7 +40,8 @@ Simulation<Dim>::Simulation(ParticleSet<Dim> particles, BoundarySpec<Dim> bounda
   particles_.check_consistent();
   if (n_real_ == 0) throw std::invalid_argument("simulation: no particles");
   if (!(options_.skin >= 0)) throw std::invalid_argument("simulation: skin must be >= 0");
-  blocks_.open(std::move(boundary), 0.0, 0, n_real_);
+  blocks_.open(std::move(boundary), 0.0, 0, 0, n_real_);
+  state_.inflow_rows_made = blocks_.inflow_rows_made();
   initialise_switches(particles_, n_real_, scheme_);
   // A bad value must be reported with its particle, not as a failure of the neighbour search.
   // Within a run, step() checks at its end everything the next drift and evaluation read.
@@ -66,11 +67,32 @@ Simulation<Dim>::Simulation(ParticleSet<Dim> particles, BoundarySpec<Dim> bounda
   particles_.check_consistent();
   if (n_real_ == 0) throw std::invalid_argument("simulation: no particles");
   if (!(state_.dt_next > 0)) throw std::invalid_argument("restart: dt_next must be > 0");
-  blocks_.open(std::move(boundary), state_.time, state_.inflow_rows_joined, n_real_);
+  blocks_.open(std::move(boundary), state_.time, state_.inflow_rows_joined, state_.inflow_rows_made,
+               n_real_);
   eval_time_ = state_.time;
   ledger_.resume(initial_totals, state_);
   lists_.force_rebuild(false);
   check_finite_and_positive(particles_, n_real_, state_.step, state_.time);
+}
+
+template <int Dim>
+RunTallies<Dim> Simulation<Dim>::tallies() const {
+  RunTallies<Dim> t;
+  t.worst = ledger_.worst();
+  t.remap_drift = ledger_.remap_drift();
+  t.remaps = ledger_.remaps();
+  t.neighbour_rebuilds = lists_.rebuilds();
+  t.particles_joined = blocks_.particles_joined();
+  t.particles_removed = blocks_.particles_removed();
+  t.corner_fix_energy = ledger_.corner_fix_energy();
+  return t;
+}
+
+template <int Dim>
+void Simulation<Dim>::restore_tallies(const RunTallies<Dim>& tallies) {
+  ledger_.restore(tallies);
+  lists_.restore_rebuilds(tallies.neighbour_rebuilds);
+  blocks_.restore_counts(tallies.particles_joined, tallies.particles_removed);
 }
 
 template <int Dim>
@@ -115,7 +137,10 @@ void Simulation<Dim>::exchange_open_boundaries(StepReport& report) {
   const OpenExchange<Dim> x =
       blocks_.exchange(particles_, n_real_, state_.time, rebuild_expected, support_);
   if (!x.happened) return;
-  if (x.inflow_rows_joined) state_.inflow_rows_joined = *x.inflow_rows_joined;
+  if (x.inflow_rows_joined) {
+    state_.inflow_rows_joined = *x.inflow_rows_joined;
+    state_.inflow_rows_made = x.inflow_rows_made;
+  }
   ConservationLedger<Dim>::book_flux(x.joined, x.removed, state_);
   report.joined = x.joined.particles;
   report.removed = x.removed.particles;
@@ -275,6 +300,7 @@ double Simulation<Dim>::mean_neighbours() const {
   // Gather neighbours within the support of each real particle's own h (the skin excluded).
   std::size_t count = 0;
   const Box<Dim>& box = blocks_.box();
+  if (lists_.list().particles() < n_real_) return 0.0;  // a restart before its first step
   for (std::size_t i = 0; i < n_real_; ++i) {
     const double r = support_ * particles_.h[i];
     for (std::uint32_t j : lists_.list().of(i)) {

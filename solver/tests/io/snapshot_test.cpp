@@ -1,6 +1,7 @@
 // Snapshots: bit-for-bit round trip, SWIFT layout as h5py sees it, atomic writes.
 
 #include <array>
+#include <bit>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -69,6 +70,16 @@ TYPED_TEST(SnapshotRoundTrip, ReproducesTheMetadata) {
   for (std::size_t g = 0; g < md.extra_groups.size(); ++g) {
     EXPECT_EQ(got.extra_groups[g].name, md.extra_groups[g].name);
     EXPECT_TRUE(test::same_list(got.extra_groups[g].attributes, md.extra_groups[g].attributes));
+    // Arrays come back in order, bit for bit (-0.0 stays negative).
+    ASSERT_EQ(got.extra_groups[g].arrays.size(), md.extra_groups[g].arrays.size());
+    for (std::size_t a = 0; a < md.extra_groups[g].arrays.size(); ++a) {
+      const auto& [name, values] = md.extra_groups[g].arrays[a];
+      EXPECT_EQ(got.extra_groups[g].arrays[a].first, name);
+      const auto& read = got.extra_groups[g].arrays[a].second;
+      ASSERT_EQ(read.size(), values.size());
+      for (std::size_t i = 0; i < values.size(); ++i)
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(read[i]), std::bit_cast<std::uint64_t>(values[i]));
+    }
   }
 }
 
@@ -272,7 +283,7 @@ TEST(Snapshot, RejectsBadArguments) {
   reserved.scheme_parameters.push_back({"Kernel eta", 1.0});
   EXPECT_THROW(write_snapshot(dir / "a.h5", p, 2, reserved), std::invalid_argument);
   auto group = test::full_metadata<3>();
-  group.extra_groups.push_back({"Header", {}});
+  group.extra_groups.push_back({"Header", {}, {}});
   EXPECT_THROW(write_snapshot(dir / "a.h5", p, 2, group), std::invalid_argument);
   auto empty_key = test::full_metadata<3>();
   empty_key.run_state.push_back({"", 1.0});

@@ -73,6 +73,33 @@ TEST(ConservationLog, WritesHeaderAndFlushesEachRow) {
   std::filesystem::remove(path);
 }
 
+// A restart keeps the rows up to its snapshot's step verbatim and drops a line a kill tore; the
+// log it then writes continues them.
+TEST(ConservationLog, RowsThroughAStepAreKeptVerbatimAndATornLineIsDropped) {
+  const auto path = std::filesystem::temp_directory_path() / "shockbench_log_rows.csv";
+  {
+    std::ofstream f(path);
+    f << ConservationLog<1>::header() << "\n0,0,0,a\n1,0.5,0.5,b\n2,1,0.5,c\n3,1.5,0.";
+  }
+  EXPECT_EQ(ConservationLog<1>::rows_through(path, 1), "0,0,0,a\n1,0.5,0.5,b\n");
+  EXPECT_EQ(ConservationLog<1>::rows_through(path, 7), "0,0,0,a\n1,0.5,0.5,b\n2,1,0.5,c\n");
+  EXPECT_THROW(ConservationLog<2>::rows_through(path, 1), std::runtime_error);  // another header
+  {
+    ConservationLog<1> log(path, ConservedTotals<1>{}, "0,0,0,a\n");
+    log.close();
+  }
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), ConservationLog<1>::header() + "\n0,0,0,a\n");
+  {
+    std::ofstream f(path);
+    f << ConservationLog<1>::header() << "\nx,0,0\n";
+  }
+  EXPECT_THROW(ConservationLog<1>::rows_through(path, 1), std::runtime_error);  // not a step
+  std::filesystem::remove(path);
+}
+
 TEST(ConservationLog, ThrowsNamingAnUnwritablePath) {
   const std::filesystem::path path = "/nonexistent-directory/log.csv";
   try {

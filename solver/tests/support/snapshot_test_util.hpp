@@ -159,8 +159,10 @@ SnapshotMetadata<Dim> full_metadata() {
                    {"Resolution:n", std::int64_t{400}},
                    {"Output:dir", std::string("")},
                    {"A:zero", -0.0}};
-  md.extra_groups = {{"Machine", {{"cores", std::int64_t{2}}, {"cpu", std::string("x86-64")}}},
-                     {"Empty", {}}};
+  md.extra_groups = {{"Machine",
+                      {{"cores", std::int64_t{2}}, {"cpu", std::string("x86-64")}},
+                      {{"Levels", {0.0, 1.0, -0.0, 1e300}}, {"None", {}}}},
+                     {"Empty", {}, {}}};
   return md;
 }
 

@@ -59,7 +59,7 @@ void add_run_command(CLI::App& app) {
     int dim = 0, threads = 0;
     double resolution = 0.0;
     std::vector<std::string> set;
-    bool quiet = false, no_snapshots = false, list = false, help_scheme = false;
+    bool quiet = false, no_snapshots = false, list = false, help_scheme = false, restart = false;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
@@ -84,6 +84,9 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "No progress line");
   cmd->add_flag("--no-snapshots", o->no_snapshots,
                 "Write only the final snapshot (with the exact solution)");
+  cmd->add_flag("--restart", o->restart,
+                "Continue an interrupted run (the same command line) from the last complete "
+                "snapshot in its folder; the results equal those of an uninterrupted run");
   cmd->add_flag("--list", o->list, "List the cases and variants, then exit");
   cmd->add_flag("--help-scheme", o->help_scheme,
                 "List the Scheme keys (--set Scheme:key=value) with their allowed values, "
@@ -126,6 +129,7 @@ void add_run_command(CLI::App& app) {
       options.quiet = o->quiet;
       options.threads = o->threads;
       options.snapshots = !o->no_snapshots;
+      options.restart = o->restart;
       const sv::RunOutcome outcome = sv::run_case(library, request, options);
       std::fputs(outcome.summary.c_str(), stdout);
       std::printf("  results in %s\n", outcome.folder.string().c_str());

@@ -6,12 +6,15 @@
 #include <span>
 #include <vector>
 
+#include "run/restart_point.hpp"
 #include <omp.h>
 
 #include <shockbench/solver/io/atomic_write.hpp>
+#include <shockbench/solver/io/restart.hpp>
 #include <shockbench/solver/io/snapshot.hpp>
 #include <shockbench/solver/io/snapshot_reference.hpp>
 #include <shockbench/solver/io/xdmf.hpp>
+#include <shockbench/solver/regularization/regularizer_restart.hpp>
 #include <shockbench/solver/stepping/conservation_log.hpp>
 #include <shockbench/verification/config/build_info.hpp>
 #include <shockbench/verification/norms/case_norms.hpp>
@@ -33,11 +36,8 @@ template <int Dim>
 sv::SnapshotMetadata<Dim> metadata(const PreparedCase<Dim>& prepared,
                                    const sv::Simulation<Dim>& sim, std::int64_t next_output) {
   sv::SnapshotMetadata<Dim> m;
-  m.time = sim.time();
-  m.step = sim.state().step;
-  m.dt = sim.state().dt_next;
+  sv::record_run_state(sim, m);
   m.next_output_index = next_output;
-  m.run_state = {{"DtLast", sim.state().dt_last}};
   m.box = sim.box_faces().box;
   m.code_version = code_version();
   m.git_commit = git_commit();
@@ -273,34 +273,70 @@ void start_regularization(const PreparedCase<Dim>& prepared, sv::Simulation<Dim>
   r.start_change = r.regularizer->start(sim);
 }
 
+// A restart: the regularizer as the interrupted run left it (no start transfer).
+template <int Dim>
+void resume_regularization(const PreparedCase<Dim>& prepared, sv::Simulation<Dim>& sim,
+                           const RestartPoint<Dim>& from, Regularization<Dim>& r) {
+  if (!prepared.regularization) return;
+  if (from.regularizer == nullptr)
+    throw ParameterError("--restart: " + from.file.string()
+                         + " has no /Regularizer group, but this configuration regularizes");
+  r.regularizer.emplace(*prepared.regularization, regularization_domain(prepared, sim),
+                        inside_bodies(prepared.boundary));
+  sv::restore_regularizer(*r.regularizer, *from.regularizer);
+  r.start_change = from.record.regularization_start;
+}
+
 // Integrates to the end time: the conservation log at every step, a progress line, the
 // snapshots (the last one always) and their XDMF series. Returns the particle steps taken.
+// Every snapshot is a restart file: beside the particles and the integrator state it carries
+// the run's record and the regularizer's state. A restart starts after snapshot `from->index`
+// with the log rows and series the interrupted run had written up to it.
 template <int Dim>
 double step_to_end(const PreparedCase<Dim>& prepared, sv::Simulation<Dim>& sim,
                    Regularization<Dim>& regularization, const std::filesystem::path& folder,
-                   const RunOptions& options) {
+                   const RunOptions& options, const RestartPoint<Dim>* from) {
   const CaseSettings& s = prepared.settings;
-  double particle_steps = 0.0;
+  RunRecord<Dim> record;
+  record.configuration_hash = prepared.parameters.hash();
+  record.log_initial = sim.initial_totals();
+  record.regularization_start = regularization.start_change;
   std::vector<sv::XdmfEntry> series;
-  sv::ConservationLog<Dim> log(folder / "conservation.csv", sim.initial_totals());
-  log.record(0, 0.0, 0.0, sim.initial_totals());
+  int first = 1;
+  if (from != nullptr) {
+    record = from->record;
+    series = from->series;
+    first = from->index + 1;
+    // A kill between a snapshot and its .xmf leaves the .xmf out: they are written again.
+    for (const auto& e : series) {
+      const std::string stem = e.h5_file.substr(0, e.h5_file.size() - 3);
+      sv::write_xdmf_snapshot(folder / (stem + ".xmf"), e.h5_file, e.n, Dim, e.time);
+    }
+  }
+  sv::ConservationLog<Dim> log(folder / "conservation.csv", record.log_initial,
+                               from != nullptr ? std::string_view(from->log_rows) : "");
+  if (from == nullptr) log.record(0, 0.0, 0.0, sim.initial_totals());
   auto write = [&](int index) {
     const std::string name = snapshot_name(index);
-    sv::write_snapshot<Dim>(folder / (name + ".h5"), sim.particles(), sim.n_real(),
-                            metadata(prepared, sim, index + 1));
+    sv::SnapshotMetadata<Dim> m = metadata(prepared, sim, index + 1);
+    m.extra_groups.push_back(run_record_group(record));
+    if (regularization.regularizer)
+      m.extra_groups.push_back(sv::regularizer_group(*regularization.regularizer));
+    const auto departed = sim.departed();
+    sv::write_snapshot<Dim>(folder / (name + ".h5"), sim.particles(), sim.n_real(), m, departed);
     sv::write_xdmf_snapshot(folder / (name + ".xmf"), name + ".h5", sim.n_real(), Dim, sim.time());
     series.push_back({name + ".h5", sim.n_real(), sim.time()});
   };
-  if (options.snapshots) write(0);
+  if (from == nullptr && options.snapshots) write(0);
   ProgressLine progress(s.case_name + " " + std::to_string(Dim) + "D n=" + number(s.resolution),
                         s.end_time, options.quiet);
-  for (int k = 1; k <= s.snapshots; ++k) {
+  for (int k = first; k <= s.snapshots; ++k) {
     const double t_out = k == s.snapshots ? s.end_time : s.end_time * k / s.snapshots;
     while (sim.time() < t_out) {
       const sv::StepReport r = sim.step(t_out);
       if (regularization.regularizer) regularization.regularizer->after_step(sim);
       log.record(r.step, r.time, r.dt, sim.totals());
-      particle_steps += double(sim.n_real());
+      record.particle_steps += double(sim.n_real());
       progress.update(std::size_t(r.step), r.time, r.dt, sim.n_real());
     }
     if (options.snapshots || k == s.snapshots) write(k);
@@ -309,7 +345,7 @@ double step_to_end(const PreparedCase<Dim>& prepared, sv::Simulation<Dim>& sim,
   progress.finish();
   log.close();
   sv::write_xdmf_series(folder / "snapshots.xmf", series, Dim);
-  return particle_steps;
+  return record.particle_steps;
 }
 
 // run.json's conservation record: the totals at the start and the end, the worst errors.
@@ -395,7 +431,29 @@ void simulate(PreparedCase<Dim>& prepared, const std::optional<ExactSolution>& e
                           s.options);
   Regularization<Dim> regularization;
   start_regularization(prepared, sim, regularization);
-  const double particle_steps = step_to_end(prepared, sim, regularization, outcome.folder, options);
+  const double particle_steps =
+      step_to_end<Dim>(prepared, sim, regularization, outcome.folder, options, nullptr);
+  judge(prepared, exact, sim, outcome, clock.seconds());
+  record_finished_run(sim, regularization, particle_steps, outcome.run);
+  outcome.run["status"] = "ok";
+  outcome.ok = true;
+}
+
+// The same from a restart point: the Simulation, its tallies, the departed particles and the
+// regularizer as the snapshot holds them.
+template <int Dim>
+void simulate_from(PreparedCase<Dim>& prepared, const std::optional<ExactSolution>& exact,
+                   RestartPoint<Dim>& from, const RunOptions& options, const Stopwatch& clock,
+                   RunOutcome& outcome) {
+  const CaseSettings& s = prepared.settings;
+  sv::Simulation<Dim> sim(std::move(from.snapshot.particles), prepared.boundary, s.scheme,
+                          s.options, from.state.state, from.state.initial);
+  sim.restore_tallies(from.state.tallies);
+  if (!from.snapshot.departed.empty()) sim.restore_departed(std::move(from.snapshot.departed));
+  Regularization<Dim> regularization;
+  resume_regularization(prepared, sim, from, regularization);
+  const double particle_steps =
+      step_to_end(prepared, sim, regularization, outcome.folder, options, &from);
   judge(prepared, exact, sim, outcome, clock.seconds());
   record_finished_run(sim, regularization, particle_steps, outcome.run);
   outcome.run["status"] = "ok";
@@ -429,12 +487,31 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
 
   RunOutcome outcome;
   outcome.folder = options.out_root / run_folder_name(s.case_name, Dim, s.variant, s.resolution);
+  std::optional<RestartPoint<Dim>> from;
+  if (options.restart) {
+    // Not from the final snapshot: the run's record at its end reads neighbour lists that only
+    // the steps before it leave behind.
+    if (!options.snapshots)
+      throw ParameterError(
+          "--restart: --no-snapshots writes no snapshot before the last one, "
+          "so there is nothing to restart from");
+    from = find_restart_point<Dim>(outcome.folder, prepared.parameters.hash(), s.snapshots - 1);
+  }
   std::filesystem::create_directories(outcome.folder);
   const std::size_t n = prepared.initial.particles.size();
   outcome.run = run_description(prepared, n);
+  if (from) {
+    outcome.run["restarted_from"] = {{"snapshot", from->file.filename().string()},
+                                     {"step", from->snapshot.metadata.step},
+                                     {"time", from->snapshot.metadata.time}};
+  }
   const Stopwatch clock;
   try {
-    simulate(prepared, exact, options, clock, outcome);
+    if (from) {
+      simulate_from(prepared, exact, *from, options, clock, outcome);
+    } else {
+      simulate(prepared, exact, options, clock, outcome);
+    }
   } catch (const std::runtime_error& e) {
     // A failed run (invalid particle, time step collapse): reported, not a crash.
     outcome.run["status"] = "failed";

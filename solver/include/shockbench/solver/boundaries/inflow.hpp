@@ -104,6 +104,9 @@ struct InflowSpec {
   std::uint8_t level = 0;        // smoothing-length level of the buffer particles
   double start_time = 0.0;       // clock at construction (the lattice is in place at t = 0)
   std::int64_t rows_joined = 0;  // rows already joined (a restart), >= 0
+  // Rows made so far (a restart: the buffer then holds exactly the interrupted run's rows, whose
+  // upstream end only moves at a refill); 0: as many as the clock asks for.
+  std::int64_t rows_made = 0;
 };
 
 template <int Dim>
@@ -145,7 +148,8 @@ class InflowBuffer {
   std::size_t offset() const { return offset_; }  // index of the block's first particle
   double time() const { return time_ + compensation_; }
   std::int64_t rows_joined() const { return first_row_; }
-  std::int64_t next_id() const;          // id of the next particle to join
+  std::int64_t rows_made() const { return end_row_; }  // rows [rows_joined, rows_made) wait
+  std::int64_t next_id() const;                        // id of the next particle to join
   double face() const { return face_; }  // x_in, the position of the face along the axis
   double row_spacing() const { return d_; }
   std::size_t particles_in_row(std::int64_t row) const;

@@ -10,8 +10,10 @@ namespace shockbench::solver {
 
 // Sets time, step, dt and run_state of `metadata` from the simulation (keys DtLast,
 // BoundaryImpulse<k>, InitialMass, InitialMomentum<k>, InitialKinetic, InitialThermal; with open
-// boundaries or the corner fix also InflowRowsJoined, NetMass, NetMomentum<k>, NetKinetic,
-// NetThermal, BoundaryWork, which restart_state reads as 0 when absent).
+// boundaries or the corner fix also InflowRowsJoined, InflowRowsMade, NetMass, NetMomentum<k>, NetKinetic,
+// NetThermal, BoundaryWork, which restart_state reads as 0 when absent), and the run's tallies
+// (Worst*, RemapDrift*, Remaps, NeighbourRebuilds, ParticlesJoined, ParticlesRemoved,
+// CornerFixEnergy; 0 when absent, as in files of older versions).
 template <int Dim>
 void record_run_state(const Simulation<Dim>& simulation, SnapshotMetadata<Dim>& metadata);
 
@@ -19,6 +21,7 @@ template <int Dim>
 struct RestartState {
   RunState state;
   ConservedTotals<Dim> initial;
+  RunTallies<Dim> tallies;  // pass to Simulation::restore_tallies
 };
 
 // Reads it back; throws std::runtime_error naming the missing /RunState attribute.

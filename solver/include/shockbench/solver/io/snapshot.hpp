@@ -54,11 +54,13 @@ using AttributeValue = std::variant<std::string, double, std::int64_t>;
 // Keys must be non-empty and unique within a list.
 using AttributeList = std::vector<std::pair<std::string, AttributeValue>>;
 
-// A free-form root group holding only attributes. The name must not contain '/' nor be one of
-// the groups listed above.
+// A free-form root group: attributes, and one-dimensional double datasets (state a restart
+// needs that is too large for attributes). The name must not contain '/' nor be one of the
+// groups listed above; array names must be non-empty, unique and contain no '/'.
 struct AttributeGroup {
   std::string name;
   AttributeList attributes;
+  std::vector<std::pair<std::string, std::vector<double>>> arrays;
 };
 
 // Everything a snapshot stores besides the particles. The dimension is the template parameter

@@ -104,6 +104,8 @@ class Regularizer {
   // grid does not have the plan's shape (another box or hierarchy) or its record is inconsistent.
   RegularizerState<Dim> state() const;
   void restore(RegularizerState<Dim> state);
+  // A restart's bookkeeping (what the run reports); decisions do not read it.
+  void restore_summary(const RegularizationSummary<Dim>& summary) { summary_ = summary; }
 
  private:
   void note(const RegularizationReport<Dim>& report);

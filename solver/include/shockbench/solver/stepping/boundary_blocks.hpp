@@ -25,14 +25,19 @@ struct OpenExchange {
   bool happened = false;
   BoundaryFlux<Dim> joined, removed;
   std::optional<std::int64_t> inflow_rows_joined;
+  std::int64_t inflow_rows_made = 0;
 };
 
 template <int Dim>
 class BoundaryBlocks {
  public:
   // Takes the spec (validated by the caller) and makes its inflow buffer, outflows and body
-  // outlines; the buffer resumes from rows_joined at `time`. n_real: the real particles.
-  void open(BoundarySpec<Dim> spec, double time, std::int64_t rows_joined, std::size_t n_real);
+  // outlines; the buffer resumes from rows_joined and rows_made (0: as the clock asks) at
+  // `time`. n_real: the real particles.
+  void open(BoundarySpec<Dim> spec, double time, std::int64_t rows_joined, std::int64_t rows_made,
+            std::size_t n_real);
+  // The inflow buffer's rows made so far (0 without an inflow), which a restart carries.
+  std::int64_t inflow_rows_made() const { return buffer_ ? buffer_->rows_made() : 0; }
 
   const BoundarySpec<Dim>& spec() const { return spec_; }
   const BoxFaces<Dim>& box_faces() const { return spec_.box_faces; }
@@ -68,6 +73,10 @@ class BoundaryBlocks {
 
   std::size_t particles_joined() const { return joined_; }
   std::size_t particles_removed() const { return removed_; }
+  void restore_counts(std::size_t joined, std::size_t removed) {  // a restart's counts
+    joined_ = joined;
+    removed_ = removed;
+  }
   // The outflows' departed particles (outflow.hpp), one set per outflow in the spec's order.
   std::vector<ParticleSet<Dim>> departed() const;
   // Throws std::invalid_argument if the count of sets differs from the outflows'.

@@ -34,6 +34,13 @@ class ConservationLedger {
   void start(const ConservedTotals<Dim>& initial) { initial_ = initial; }
   // A restart: the impulse so far from the state.
   void resume(const ConservedTotals<Dim>& initial, const RunState& state);
+  // A restart: the worst errors, remap drift and counts of the interrupted run.
+  void restore(const RunTallies<Dim>& tallies) {
+    worst_ = tallies.worst;
+    remap_drift_ = tallies.remap_drift;
+    remaps_ = tallies.remaps;
+    corner_energy_ = tallies.corner_fix_energy;
+  }
 
   // A momentum source of the boundaries (reflections, ghost forces); takes the expression
   // unevaluated, so that I rounds as `I += expression` would.

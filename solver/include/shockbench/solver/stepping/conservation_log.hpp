@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <string_view>
 
 #include <shockbench/solver/core/diagnostics.hpp>
 
@@ -22,8 +23,16 @@ namespace shockbench::solver {
 template <int Dim>
 class ConservationLog {
  public:
-  // Throws std::runtime_error naming the path if it cannot be opened.
-  ConservationLog(const std::filesystem::path& path, const ConservedTotals<Dim>& initial);
+  // Throws std::runtime_error naming the path if it cannot be opened. A restart passes the rows
+  // the interrupted run logged up to its restart point (complete lines, without the header),
+  // which follow the header verbatim.
+  ConservationLog(const std::filesystem::path& path, const ConservedTotals<Dim>& initial,
+                  std::string_view kept_rows = {});
+
+  // The rows of a log file for steps <= last_step, as kept_rows wants them; a missing file, a
+  // header of another dimension or a row that is not a number throws std::runtime_error naming
+  // the file. A torn last line (a killed run) is dropped.
+  static std::string rows_through(const std::filesystem::path& path, std::int64_t last_step);
 
   // Appends one row and flushes. Throws std::runtime_error if the write fails.
   void record(std::int64_t step, double time, double dt, const ConservedTotals<Dim>& now);

@@ -79,6 +79,7 @@ class NeighbourListLifetime {
 
   const NeighbourList& list() const { return list_; }
   std::size_t rebuilds() const { return rebuilds_; }
+  void restore_rebuilds(std::size_t rebuilds) { rebuilds_ = rebuilds; }  // a restart's count
 
  private:
   // Sorting by cell keeps the loops' memory access local; particles move a fraction of h per

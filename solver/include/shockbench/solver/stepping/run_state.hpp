@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include <shockbench/solver/core/diagnostics.hpp>
 #include <shockbench/solver/hydro/time_step.hpp>
 
 namespace shockbench::solver {
@@ -19,9 +20,21 @@ struct RunState {
   std::array<double, 3> boundary_impulse{};  // I of the momentum balance (first Dim entries)
   // Open boundaries (zero without): inflow rows joined, and the net flux F_in - F_out.
   std::int64_t inflow_rows_joined = 0;
+  std::int64_t inflow_rows_made = 0;  // the buffer's upstream end (inflow.hpp, rows_made)
   double net_mass = 0.0, net_kinetic = 0.0, net_thermal = 0.0;
   std::array<double, 3> net_momentum{};
   double boundary_work = 0.0;  // W of the energy balance (see simulation.hpp)
+};
+
+// Counts and extremes over a run so far: nothing a step reads, but what the run reports at its
+// end, so a restart carries them to report what the uninterrupted run would.
+template <int Dim>
+struct RunTallies {
+  ConservationErrors<Dim> worst;        // Simulation::worst_errors()
+  ConservationErrors<Dim> remap_drift;  // Simulation::remap_drift()
+  std::size_t remaps = 0, neighbour_rebuilds = 0;
+  std::size_t particles_joined = 0, particles_removed = 0;
+  double corner_fix_energy = 0.0;
 };
 
 struct StepReport {

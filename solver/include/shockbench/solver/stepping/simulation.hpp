@@ -84,7 +84,8 @@ class Simulation {
              SimulationOptions options = {});
   // A restart: particles and state as written at a sync point; no evaluation (the stored rates
   // are the ones the uninterrupted run would use).
-  // With an inflow, the buffer resumes from state.inflow_rows_joined at state.time.
+  // With an inflow, the buffer resumes from state.inflow_rows_joined and inflow_rows_made at
+  // state.time (rows_made 0, as in older restart files: as many rows as the clock asks for).
   Simulation(ParticleSet<Dim> particles, BoundarySpec<Dim> boundary, Scheme scheme,
              SimulationOptions options, RunState state, ConservedTotals<Dim> initial_totals);
 
@@ -138,6 +139,10 @@ class Simulation {
   // the exits and differs from the uninterrupted run there.
   std::vector<ParticleSet<Dim>> departed() const { return blocks_.departed(); }
   void restore_departed(std::vector<ParticleSet<Dim>> departed);
+  // The counts and extremes the run reports (run_state.hpp); a restart passes the interrupted
+  // run's back before its first step.
+  RunTallies<Dim> tallies() const;
+  void restore_tallies(const RunTallies<Dim>& tallies);
 
  private:
   void start(BoundarySpec<Dim> boundary, double time, std::int64_t rows_joined);

@@ -21,6 +21,9 @@ struct RunOptions {
   bool quiet = false;     // no progress line
   int threads = 0;        // OpenMP threads; 0 leaves the default
   bool snapshots = true;  // write HDF5 snapshots (the last one always, with /Reference)
+  // Continue an interrupted run of the same configuration from the last complete snapshot in
+  // its folder (docs/output-files.md, "Restarts"); the outputs equal the uninterrupted run's.
+  bool restart = false;
 };
 
 struct RunOutcome {
