@@ -497,6 +497,8 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
           "so there is nothing to restart from");
     from = find_restart_point<Dim>(outcome.folder, prepared.parameters.hash(), s.snapshots - 1);
   }
+  const bool existed = std::filesystem::exists(outcome.folder);
+  const bool root_existed = std::filesystem::exists(options.out_root);
   std::filesystem::create_directories(outcome.folder);
   const std::size_t n = prepared.initial.particles.size();
   outcome.run = run_description(prepared, n);
@@ -512,6 +514,15 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
     } else {
       simulate(prepared, exact, options, clock, outcome);
     }
+  } catch (const std::invalid_argument& e) {
+    // The solver refused the set-up (e.g. smoothing lengths too large for the box): bad input,
+    // so the folder this run made goes again and the message names what the user chose.
+    std::error_code ec;
+    if (!existed) std::filesystem::remove_all(outcome.folder, ec);
+    if (!root_existed) std::filesystem::remove_all(options.out_root, ec);
+    if (dynamic_cast<const ParameterError*>(&e) != nullptr) throw;
+    throw ParameterError(s.case_name + " " + std::to_string(Dim) + "D at --resolution "
+                         + number(s.resolution) + ": " + e.what());
   } catch (const std::runtime_error& e) {
     // A failed run (invalid particle, time step collapse): reported, not a crash.
     outcome.run["status"] = "failed";
