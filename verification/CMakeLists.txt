@@ -77,3 +77,20 @@ foreach(target IN ITEMS verification_unit_tests verification_accuracy_tests
                                SHOCKBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
 endforeach()
+
+# The decomposed runs against the serial one (app/tests/*_mpi.cpp): the tests start mpiexec
+# themselves, so the executable is an ordinary one with label mpi.
+if(SHOCKBENCH_MPI AND SHOCKBENCH_BUILD_TESTS)
+  file(GLOB_RECURSE app_mpi_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/tests/*_mpi.cpp)
+  add_executable(app_mpi_tests ${app_mpi_sources})
+  target_include_directories(app_mpi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/app/tests
+                                                   ${PROJECT_SOURCE_DIR}/testing)
+  target_link_libraries(app_mpi_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  shockbench_warnings(app_mpi_tests)
+  add_dependencies(app_mpi_tests shockbench)
+  target_compile_definitions(app_mpi_tests PRIVATE SHOCKBENCH_EXE="$<TARGET_FILE:shockbench>"
+                             SHOCKBENCH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  set_target_properties(app_mpi_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(app_mpi_tests PROPERTIES LABELS mpi ENVIRONMENT OMP_NUM_THREADS=1
+                       DISCOVERY_TIMEOUT 120 WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()

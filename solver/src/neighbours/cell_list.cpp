@@ -421,10 +421,12 @@ void CellList<Dim>::sort_by_cell(ParticleSet<Dim>& particles) {
 
 template <int Dim>
 typename CellList<Dim>::Drift CellList<Dim>::drift(const ParticleSet<Dim>& particles,
-                                                   std::size_t n_anchored) const {
+                                                   std::size_t n_anchored,
+                                                   const Communicator* comm) const {
   Drift out;
   const std::size_t n = particles.size();
-  if (n != n_ || particles.h.size() != n) return out;
+  const bool mismatch = n != n_ || particles.h.size() != n;
+  if (comm != nullptr ? comm->any(mismatch) : mismatch) return out;
   const auto sn = static_cast<std::ptrdiff_t>(n);
   const auto sa = static_cast<std::ptrdiff_t>(std::min(n_anchored, n));
   const double inf = std::numeric_limits<double>::infinity();
@@ -456,10 +458,21 @@ typename CellList<Dim>::Drift CellList<Dim>::drift(const ParticleSet<Dim>& parti
     if (si < sa) anchored = std::max(anchored, d.norm());
     slack = std::min(slack, b);
   }
+  double lo[3] = {lo0, lo1, lo2}, hi[3] = {hi0, hi1, hi2};
+  bool any_particle = n > 0;
+  if (comm != nullptr) {
+    for (int k = 0; k < Dim; ++k) {
+      lo[k] = comm->min(lo[k]);
+      hi[k] = comm->max(hi[k]);
+    }
+    anchored = comm->max(anchored);
+    slack = comm->min(slack);
+    bad = comm->any(bad);
+    any_particle = comm->any(any_particle);
+  }
   if (bad) return out;
   Vec<Dim> c;
-  const double lo[3] = {lo0, lo1, lo2}, hi[3] = {hi0, hi1, hi2};
-  for (int k = 0; k < Dim; ++k) c[k] = n > 0 ? 0.5 * (lo[k] + hi[k]) : 0.0;
+  for (int k = 0; k < Dim; ++k) c[k] = any_particle ? 0.5 * (lo[k] + hi[k]) : 0.0;
   // Pass 2: the largest distance from the midrange.
   double spread = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : spread)
@@ -467,7 +480,7 @@ typename CellList<Dim>::Drift CellList<Dim>::drift(const ParticleSet<Dim>& parti
     const std::size_t i = std::size_t(si);
     spread = std::max(spread, (box_.separation(particles.x[i], x0_[i]) - c).norm());
   }
-  out.spread = spread;
+  out.spread = comm != nullptr ? comm->max(spread) : spread;
   out.anchored = anchored;
   out.slack = slack;
   out.valid = true;

@@ -85,10 +85,11 @@ ConservedTotals<Dim> ConservationLedger<Dim>::net_flux(const RunState& state) {
 
 template <int Dim>
 void ConservationLedger<Dim>::track(const ConservedTotals<Dim>& totals, RunState& state,
-                                    bool fluxes) {
-  for (int k = 0; k < Dim; ++k) state.boundary_impulse[k] = impulse_[k];
+                                    bool fluxes, const Vec<Dim>* global_impulse) {
+  const Vec<Dim> impulse = global_impulse != nullptr ? *global_impulse : impulse_;
+  for (int k = 0; k < Dim; ++k) state.boundary_impulse[k] = impulse[k];
   ConservedTotals<Dim> now = totals;
-  now.momentum -= impulse_;  // the balance P - P0 - I
+  now.momentum -= impulse;  // the balance P - P0 - I
   if (fluxes) {
     const ConservedTotals<Dim> f = net_flux(state);
     now.mass -= f.mass;

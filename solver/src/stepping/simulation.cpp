@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <span>
 #include <stdexcept>
@@ -40,12 +41,13 @@ Simulation<Dim>::Simulation(ParticleSet<Dim> particles, BoundarySpec<Dim> bounda
   particles_.check_consistent();
   if (n_real_ == 0) throw std::invalid_argument("simulation: no particles");
   if (!(options_.skin >= 0)) throw std::invalid_argument("simulation: skin must be >= 0");
+  decompose(boundary);
   blocks_.open(std::move(boundary), 0.0, 0, 0, n_real_);
   state_.inflow_rows_made = blocks_.inflow_rows_made();
   initialise_switches(particles_, n_real_, scheme_);
   // A bad value must be reported with its particle, not as a failure of the neighbour search.
   // Within a run, step() checks at its end everything the next drift and evaluation read.
-  check_finite_and_positive(particles_, n_real_, state_.step, state_.time);
+  check_everywhere();
   StepReport report;
   evaluate(0.0, report);
   ledger_.start(totals());
@@ -67,12 +69,76 @@ Simulation<Dim>::Simulation(ParticleSet<Dim> particles, BoundarySpec<Dim> bounda
   particles_.check_consistent();
   if (n_real_ == 0) throw std::invalid_argument("simulation: no particles");
   if (!(state_.dt_next > 0)) throw std::invalid_argument("restart: dt_next must be > 0");
+  decompose(boundary);
   blocks_.open(std::move(boundary), state_.time, state_.inflow_rows_joined, state_.inflow_rows_made,
                n_real_);
   eval_time_ = state_.time;
   ledger_.resume(initial_totals, state_);
+  if (domain_ && !domain_->comm().root()) ledger_.clear_impulse();  // counted once in all
   lists_.force_rebuild(false);
-  check_finite_and_positive(particles_, n_real_, state_.step, state_.time);
+  check_everywhere();
+}
+
+template <int Dim>
+void Simulation<Dim>::decompose(const BoundarySpec<Dim>& boundary) {
+  if (options_.comm == nullptr || !options_.comm->parallel()) return;
+  if (boundary.extended() || boundary.corner_fix.options.enabled) {
+    throw std::invalid_argument(
+        "simulation: open faces, bodies and the corner fix are not decomposed over MPI ranks yet "
+        "(run on one rank)");
+  }
+  domain_.emplace(*options_.comm, boundary.box_faces.box, options_.rebalance_threshold);
+  domain_->keep_own_share(particles_);
+  n_real_ = particles_.size();
+}
+
+template <int Dim>
+void Simulation<Dim>::check_everywhere() const {
+  if (!domain_) {
+    check_finite_and_positive(particles_, n_real_, state_.step, state_.time);
+    return;
+  }
+  std::string error;
+  try {
+    check_finite_and_positive(particles_, n_real_, state_.step, state_.time);
+  } catch (const InvalidParticleError& e) {
+    error = e.what();
+  }
+  // Every rank stops, with the lowest failing rank's message (it names the particle's id).
+  const Communicator& comm = domain_->comm();
+  const double first = comm.min(error.empty() ? double(comm.size()) : double(comm.rank()));
+  if (first < comm.size()) throw std::runtime_error(comm.broadcast(error, int(first)));
+}
+
+template <int Dim>
+std::size_t Simulation<Dim>::n_global() const {
+  if (!domain_) return n_real_;
+  return static_cast<std::size_t>(domain_->comm().sum(static_cast<std::int64_t>(n_real_)));
+}
+
+template <int Dim>
+ParticleSet<Dim> Simulation<Dim>::gathered() const {
+  if (domain_) return domain_->gather(particles_, n_real_);
+  ParticleSet<Dim> copy = particles_;
+  copy.resize(n_real_);
+  return copy;
+}
+
+template <int Dim>
+ConservedTotals<Dim> Simulation<Dim>::totals() const {
+  ConservedTotals<Dim> t = conserved_totals(particles_, n_real_);
+  if (!domain_) return t;
+  std::array<double, Dim + 3> v{};
+  v[0] = t.mass;
+  for (int k = 0; k < Dim; ++k) v[1 + k] = t.momentum[k];
+  v[Dim + 1] = t.kinetic;
+  v[Dim + 2] = t.thermal;
+  domain_->comm().sum(v);
+  t.mass = v[0];
+  for (int k = 0; k < Dim; ++k) t.momentum[k] = v[1 + k];
+  t.kinetic = v[Dim + 1];
+  t.thermal = v[Dim + 2];
+  return t;
 }
 
 template <int Dim>
@@ -105,7 +171,9 @@ template <int Dim>
 void Simulation<Dim>::make_boundary_blocks(StepReport& report) {
   // Images of every parent within the lists' reach of a boundary: none is missing until a parent
   // has moved by the slack (the rebuild rule in evaluate()).
-  const double reach = support_ * (1.0 + options_.skin) * largest_h(particles_, n_real_);
+  double largest = largest_h(particles_, n_real_);
+  if (domain_) largest = domain_->comm().max(largest);
+  const double reach = support_ * (1.0 + options_.skin) * largest;
   report.ghosts = blocks_.make(particles_, n_real_, eval_time_, reach);
 }
 
@@ -114,6 +182,11 @@ void Simulation<Dim>::rebuild(StepReport& report) {
   const Box<Dim>& box = blocks_.box();
   particles_.resize(n_real_);  // drop the ghosts; they are made anew below
   wrap_periodic(particles_, n_real_, box);
+  if (domain_) {
+    // Particles move to their owners with the integrator's columns of this step.
+    domain_->migrate(particles_, n_real_,
+                     CarriedColumns<Dim>{{&scratch_.x0, &scratch_.v0}, {&scratch_.u0}});
+  }
   if (lists_.sort_due(state_.step)) {
     // Sort the real particles by cell (locality), so that ghosts, made in parent order, follow;
     // the integrator's scratch (values of this step, per particle) must follow the sort too.
@@ -121,6 +194,7 @@ void Simulation<Dim>::rebuild(StepReport& report) {
       scratch_.follow(order, n_real_);
     });
   }
+  if (domain_) domain_->make_halo(particles_, n_real_, support_ * (1.0 + options_.skin));
   make_boundary_blocks(report);
   lists_.build(particles_, box);
   report.rebuilt = true;
@@ -163,7 +237,10 @@ void Simulation<Dim>::corner_fix(StepReport& report) {
 template <int Dim>
 void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
   const Box<Dim>& box = blocks_.box();
-  if (!lists_.rebuild_forced() && blocks_.in_place(particles_, n_real_)) {
+  bool in_place = !lists_.rebuild_forced() && blocks_.in_place(particles_, n_real_);
+  if (domain_) in_place = domain_->comm().all(in_place);
+  if (in_place) {
+    if (domain_) domain_->refresh_halo(particles_, n_real_);  // the halo follows its owners
     blocks_.update(particles_, eval_time_);  // ghosts follow their parents, the buffer its clock
   }
   // The lists hold while criterion (*) of cell_list.hpp does: relative motion within the skin.
@@ -175,10 +252,12 @@ void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
   // moved by no more than the slack itself (Drift::anchored; the parents are everything before
   // the box-wall ghosts).
   const bool images = blocks_.has_images(particles_);
-  const bool in_place = !lists_.rebuild_forced() && blocks_.in_place(particles_, n_real_);
   typename NeighbourListLifetime<Dim>::Drift drift;
-  if (in_place) drift = lists_.drift(particles_, blocks_.box_offset());
-  if (!in_place || NeighbourListLifetime<Dim>::must_rebuild(drift, images)) {
+  if (in_place)
+    drift = lists_.drift(particles_, blocks_.box_offset(), domain_ ? &domain_->comm() : nullptr);
+  bool rebuild_now = !in_place || NeighbourListLifetime<Dim>::must_rebuild(drift, images);
+  if (domain_) rebuild_now = domain_->comm().any(rebuild_now);  // halos are made together
+  if (rebuild_now) {
     rebuild(report);
     drift.spread = 0.0;
     lists_.forget_drift();
@@ -193,7 +272,10 @@ void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
   DensityReport density = compute_density(particles_, n_real_, lists_.list(),
                                           lists_.reach(n_real_, support_, drift.spread), box,
                                           scheme_, density_work_, density_options);
-  for (int retry = 0; !density.complete(); ++retry) {
+  auto everywhere_complete = [&] {
+    return domain_ ? domain_->comm().all(density.complete()) : density.complete();
+  };
+  for (int retry = 0; !everywhere_complete(); ++retry) {
     if (retry == kMaxDensityRetries) {
       throw std::runtime_error(
           "density: smoothing lengths of " + std::to_string(density.out_of_reach.size())
@@ -203,10 +285,15 @@ void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
     // Rebuild without sorting (the indices to redo must stay valid), with the enlarged h.
     const std::vector<std::uint32_t> redo = density.out_of_reach;
     particles_.resize(n_real_);
+    if (domain_) domain_->make_halo(particles_, n_real_, support_ * (1.0 + options_.skin));
     make_boundary_blocks(report);
     lists_.build(particles_, box);
     ++report.density_retries;
     drift.spread = 0.0;
+    if (redo.empty()) {  // another rank's retry: the halo and lists are made anew here too
+      density = DensityReport{};
+      continue;
+    }
     density_options.only = redo;
     density = compute_density(particles_, n_real_, lists_.list(),
                               lists_.reach(n_real_, support_, drift.spread), box, scheme_,
@@ -215,13 +302,26 @@ void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
 
   apply_equation_of_state(particles_, IdealGas{scheme_.gamma}, 0, n_real_);
   update_switches(particles_, n_real_, dt_since_previous, scheme_);
+  if (domain_) domain_->refresh_halo(particles_, n_real_);  // what the force pass reads
   blocks_.update(particles_, eval_time_);
   compute_forces(particles_, n_real_, lists_.list(), box, scheme_, force_work_);
-  const TimeStep ts = time_step(particles_, n_real_, force_work_.v_sig, scheme_);
+  TimeStep ts = time_step(particles_, n_real_, force_work_.v_sig, scheme_);
+  double limiting_id = n_real_ > 0 ? double(particles_.id[ts.particle]) : -1.0;
+  if (domain_) {
+    // The smallest over the ranks, the lowest rank on a tie: the same on every rank.
+    const double mine[3] = {ts.dt, double(static_cast<int>(ts.limiter)), limiting_id};
+    const auto all = domain_->comm().all_gather(mine);
+    std::size_t best = 0;
+    for (std::size_t r = 1; r < all.size(); ++r)
+      if (all[r][0] < all[best][0]) best = r;
+    ts.dt = all[best][0];
+    ts.limiter = static_cast<TimeStepCriterion>(static_cast<int>(all[best][1]));
+    limiting_id = all[best][2];
+  }
   if (!(ts.dt > 0) || !std::isfinite(ts.dt)) {
     throw std::runtime_error("time step " + std::to_string(ts.dt) + " is not positive and finite ("
                              + std::string(to_string(ts.limiter)) + " criterion, particle id "
-                             + std::to_string(particles_.id[ts.particle]) + ") at step "
+                             + std::to_string(static_cast<long long>(limiting_id)) + ") at step "
                              + std::to_string(state_.step) + ", time "
                              + std::to_string(state_.time));
   }
@@ -260,9 +360,15 @@ StepReport Simulation<Dim>::step(double t_stop) {
   state_.time = last ? t_stop : state_.time + dt;
   state_.dt_last = dt;
   ++state_.step;
-  check_finite_and_positive(particles_, n_real_, state_.step, state_.time);
-  ledger_.track(totals(), state_,
-                blocks_.spec().open() || blocks_.spec().corner_fix.options.enabled);
+  check_everywhere();
+  const bool fluxes = blocks_.spec().open() || blocks_.spec().corner_fix.options.enabled;
+  if (domain_) {
+    Vec<Dim> impulse = ledger_.impulse();
+    domain_->comm().sum(std::span<double>(impulse.data(), Dim));
+    ledger_.track(totals(), state_, fluxes, &impulse);
+  } else {
+    ledger_.track(totals(), state_, fluxes);
+  }
   report.step = state_.step;
   report.time = state_.time;
   report.dt = dt;
@@ -281,6 +387,7 @@ void Simulation<Dim>::run_until(double t_end,
 template <int Dim>
 ConservationErrors<Dim> Simulation<Dim>::remap(ParticleSet<Dim> particles) {
   particles.check_consistent();
+  if (domain_) throw std::invalid_argument("remap: a decomposed run cannot be remapped yet");
   if (particles.size() == 0) throw std::invalid_argument("remap: no particles");
   const ConservedTotals<Dim> before = totals();
   particles_ = std::move(particles);
@@ -300,14 +407,17 @@ double Simulation<Dim>::mean_neighbours() const {
   // Gather neighbours within the support of each real particle's own h (the skin excluded).
   std::size_t count = 0;
   const Box<Dim>& box = blocks_.box();
-  if (lists_.list().particles() < n_real_) return 0.0;  // a restart before its first step
-  for (std::size_t i = 0; i < n_real_; ++i) {
-    const double r = support_ * particles_.h[i];
-    for (std::uint32_t j : lists_.list().of(i)) {
-      if (box.separation(particles_.x[i], particles_.x[j]).squaredNorm() < r * r) ++count;
+  if (lists_.list().particles() >= n_real_) {  // not a restart before its first step
+    for (std::size_t i = 0; i < n_real_; ++i) {
+      const double r = support_ * particles_.h[i];
+      for (std::uint32_t j : lists_.list().of(i)) {
+        if (box.separation(particles_.x[i], particles_.x[j]).squaredNorm() < r * r) ++count;
+      }
     }
   }
-  return static_cast<double>(count) / static_cast<double>(n_real_);
+  double counts[2] = {static_cast<double>(count), static_cast<double>(n_real_)};
+  if (domain_) domain_->comm().sum(counts);
+  return counts[1] > 0 ? counts[0] / counts[1] : 0.0;
 }
 
 template class Simulation<1>;

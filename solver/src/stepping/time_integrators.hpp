@@ -19,7 +19,9 @@ namespace shockbench::solver {
 template <int Dim>
 struct IntegratorView {
   ParticleSet<Dim>& particles;
-  std::size_t n;
+  // The real (owned) particles: a reference, because a rebuild inside the evaluation may move
+  // particles between ranks (with the scratch columns), so the loops after it read it again.
+  const std::size_t& n;
   const Scheme& scheme;
   ConservationLedger<Dim>& ledger;
   double& boundary_work;  // W of the energy balance (RunState)
@@ -30,7 +32,7 @@ struct IntegratorView {
 template <int Dim, typename Reflect, typename Evaluate>
 void kick_drift_kick(const IntegratorView<Dim>& s, IntegratorScratch<Dim>& scratch, double time,
                      double dt, StepReport& report, Reflect&& reflect, Evaluate&& evaluate) {
-  const std::size_t n = s.n;
+  std::size_t n = s.n;
   auto& p = s.particles;
   auto& v0 = scratch.v0;
   auto& u0 = scratch.u0;
@@ -53,6 +55,7 @@ void kick_drift_kick(const IntegratorView<Dim>& s, IntegratorScratch<Dim>& scrat
   }
   advance_alpha(p, n, dt, s.scheme);
   evaluate(time + dt, dt);
+  n = s.n;
   if (s.open) s.boundary_work += 0.5 * dt * (power_old + boundary_power(p, n, &v0));
   for (std::size_t i = 0; i < n; ++i) {
     p.v[i] = v0[i] + 0.5 * dt * p.a[i];  // closing half-kick with the new rates
@@ -67,7 +70,7 @@ template <int Dim, typename Reflect, typename Evaluate>
 void predictor_corrector(const IntegratorView<Dim>& s, IntegratorScratch<Dim>& scratch, double time,
                          double dt, double dt_last, StepReport& report, Reflect&& reflect,
                          Evaluate&& evaluate) {
-  const std::size_t n = s.n;
+  std::size_t n = s.n;
   auto& p = s.particles;
   auto& x0 = scratch.x0;
   auto& v0 = scratch.v0;
@@ -85,6 +88,7 @@ void predictor_corrector(const IntegratorView<Dim>& s, IntegratorScratch<Dim>& s
   reflect();
   advance_alpha(p, n, dt, s.scheme);
   evaluate(time + 0.5 * dt, 0.5 * (dt_last + dt));
+  n = s.n;
   s.ledger.add_impulse(dt * total_force(p, n));
   if (s.open) s.boundary_work += dt * boundary_power<Dim>(p, n, nullptr);
   for (std::size_t i = 0; i < n; ++i) {  // corrector with the half-step rates

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 
 #include <shockbench/solver/core/scheme.hpp>
+#include <shockbench/solver/parallel/communicator.hpp>
 #include <shockbench/verification/config/case_library.hpp>
 #include <shockbench/verification/run/case_run.hpp>
 
@@ -131,11 +132,13 @@ void add_run_command(CLI::App& app) {
       options.snapshots = !o->no_snapshots;
       options.restart = o->restart;
       const sv::RunOutcome outcome = sv::run_case(library, request, options);
-      std::fputs(outcome.summary.c_str(), stdout);
-      std::printf("  results in %s\n", outcome.folder.string().c_str());
+      if (solver::Communicator::world().root()) {
+        std::fputs(outcome.summary.c_str(), stdout);
+        std::printf("  results in %s\n", outcome.folder.string().c_str());
+      }
       set_exit_status(outcome.ok ? 0 : 1);
     } catch (const std::invalid_argument& e) {  // ParameterError and the solver's own checks
-      std::cerr << "shockbench run: " << e.what() << "\n";
+      if (solver::Communicator::world().root()) std::cerr << "shockbench run: " << e.what() << "\n";
       set_exit_status(2);
     }
   });

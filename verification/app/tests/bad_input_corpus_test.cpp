@@ -56,6 +56,7 @@ const fs::path& inputs() {
                                           "ELF\x00\x01\x02\xff\xfe",
                                           9));
     case_folder(d / "list", "- 1\n- 2\n");
+    case_folder(d / "complex_key", "Case:\n  ? [end, time]\n  : 0.2\n");
     case_folder(d / "unknown_section", kSod + "Nosuch:\n  key: 1\n");
     case_folder(d / "unknown_key", sod_with("  rho_left: 1\n", "  rho_left: 1\n  rho_lft: 1\n"));
     case_folder(d / "wrong_type", sod_with("dims: [1]", "dims: one"));
@@ -260,7 +261,7 @@ std::vector<BadInput> corpus() {
        {"syntax",     "empty",  "binary",      "list",      "unknown_section", "unknown_key",
         "wrong_type", "nested", "nan",         "inf",       "negative",        "gamma",
         "problem",    "dims",   "end_time",    "diaphragm", "lattice",         "ladder",
-        "bins",       "window", "number_text", "flag",      "variants_bad"}) {
+        "bins",       "window", "number_text", "flag",      "variants_bad",    "complex_key"}) {
     add(std::string("run case --cases {in}/") + d + " --quiet --out {out}");
   }
   // verify and compare.

@@ -36,7 +36,8 @@ YAML::Node variant_node(const std::string& source, const std::string& contents,
   const YAML::Node node = root[std::string(name)];
   if (!node) {
     std::vector<std::string> names;
-    for (const auto& item : root) names.push_back(item.first.as<std::string>());
+    for (const auto& item : root)
+      if (item.first.IsScalar()) names.push_back(item.first.as<std::string>());
     throw ParameterError("variant '" + std::string(name) + "' is unknown (allowed: " + join(names)
                          + ")");
   }
@@ -88,7 +89,8 @@ std::vector<std::string> CaseLibrary::case_names() const {
 std::vector<std::string> CaseLibrary::variant_names() const {
   std::vector<std::string> names;
   const YAML::Node root = YAML::Load(variants_.contents);
-  for (const auto& item : root) names.push_back(item.first.as<std::string>());
+  for (const auto& item : root)
+    if (item.first.IsScalar()) names.push_back(item.first.as<std::string>());
   return names;
 }
 

@@ -54,6 +54,17 @@ std::string Range::describe() const {
   return s.str();
 }
 
+namespace {
+
+// A key must be a plain name: YAML also allows a map or a list as a key ("? [a, b]: 1").
+std::string key_name(const YAML::Node& key, const std::string& source, const std::string& where) {
+  if (!key.IsScalar())
+    throw ParameterError(source + ": a key " + where + "is not a name (a map or list as a key)");
+  return key.as<std::string>();
+}
+
+}  // namespace
+
 ParameterSet ParameterSet::from_yaml(std::string_view text, std::string source) {
   ParameterSet set;
   YAML::Node root;
@@ -65,12 +76,12 @@ ParameterSet ParameterSet::from_yaml(std::string_view text, std::string source) 
   if (!root.IsDefined() || root.IsNull()) return set;
   if (!root.IsMap()) throw ParameterError(source + ": must be a mapping of sections");
   for (const auto& section : root) {
-    const std::string name = section.first.as<std::string>();
+    const std::string name = key_name(section.first, source, "");
     if (!section.second.IsMap()) {
       throw ParameterError(source + ": section '" + name + "' must be a mapping of keys");
     }
     for (const auto& item : section.second) {
-      const std::string key = item.first.as<std::string>();
+      const std::string key = key_name(item.first, source, "in section '" + name + "' ");
       Entry e;
       e.source = source;
       if (item.second.IsSequence()) {

@@ -14,6 +14,7 @@
 #include <shockbench/solver/io/snapshot.hpp>
 #include <shockbench/solver/io/snapshot_reference.hpp>
 #include <shockbench/solver/io/xdmf.hpp>
+#include <shockbench/solver/parallel/communicator.hpp>
 #include <shockbench/solver/regularization/regularizer_restart.hpp>
 #include <shockbench/solver/stepping/conservation_log.hpp>
 #include <shockbench/verification/config/build_info.hpp>
@@ -158,8 +159,12 @@ void judge_exact(const Problem& problem, const ExactSolution& exact, const sv::S
                  const CaseSettings& s, const std::filesystem::path& folder, RunOutcome& outcome,
                  double wall_s) {
   const double t = sim.time();
+  // A decomposed run is judged on rank 0 over every rank's particles, in id order.
+  const sv::ParticleSet<Dim> all = sim.decomposed() ? sim.gathered() : sv::ParticleSet<Dim>{};
+  if (!sv::Communicator::world().root()) return;
   const SampledExact sampled =
-      sample_exact(sim.particles(), sim.n_real(), exact, t, s.metrics.profile);
+      sim.decomposed() ? sample_exact(all, all.size(), exact, t, s.metrics.profile)
+                       : sample_exact(sim.particles(), sim.n_real(), exact, t, s.metrics.profile);
   ErrorRow base;
   base.case_name = s.case_name;
   base.variant = s.variant;
@@ -309,13 +314,20 @@ double step_to_end(const PreparedCase<Dim>& prepared, sv::Simulation<Dim>& sim,
     first = from->index + 1;
     // A kill between a snapshot and its .xmf leaves the .xmf out: they are written again.
     for (const auto& e : series) {
+      if (!sv::Communicator::world().root()) break;
       const std::string stem = e.h5_file.substr(0, e.h5_file.size() - 3);
       sv::write_xdmf_snapshot(folder / (stem + ".xmf"), e.h5_file, e.n, Dim, e.time);
     }
   }
-  sv::ConservationLog<Dim> log(folder / "conservation.csv", record.log_initial,
-                               from != nullptr ? std::string_view(from->log_rows) : "");
-  if (from == nullptr) log.record(0, 0.0, 0.0, sim.initial_totals());
+  // Decomposed over ranks, rank 0 writes every file; the others only take part in the
+  // collective steps (totals, the gather of a snapshot).
+  const bool writer = sv::Communicator::world().root();
+  std::optional<sv::ConservationLog<Dim>> log;
+  if (writer) {
+    log.emplace(folder / "conservation.csv", record.log_initial,
+                from != nullptr ? std::string_view(from->log_rows) : "");
+    if (from == nullptr) log->record(0, 0.0, 0.0, sim.initial_totals());
+  }
   auto write = [&](int index) {
     const std::string name = snapshot_name(index);
     sv::SnapshotMetadata<Dim> m = metadata(prepared, sim, index + 1);
@@ -323,27 +335,34 @@ double step_to_end(const PreparedCase<Dim>& prepared, sv::Simulation<Dim>& sim,
     if (regularization.regularizer)
       m.extra_groups.push_back(sv::regularizer_group(*regularization.regularizer));
     const auto departed = sim.departed();
-    sv::write_snapshot<Dim>(folder / (name + ".h5"), sim.particles(), sim.n_real(), m, departed);
-    sv::write_xdmf_snapshot(folder / (name + ".xmf"), name + ".h5", sim.n_real(), Dim, sim.time());
-    series.push_back({name + ".h5", sim.n_real(), sim.time()});
+    const sv::ParticleSet<Dim> all = sim.decomposed() ? sim.gathered() : sv::ParticleSet<Dim>{};
+    if (!writer) return;
+    const sv::ParticleSet<Dim>& out = sim.decomposed() ? all : sim.particles();
+    const std::size_t n = sim.decomposed() ? all.size() : sim.n_real();
+    sv::write_snapshot<Dim>(folder / (name + ".h5"), out, n, m, departed);
+    sv::write_xdmf_snapshot(folder / (name + ".xmf"), name + ".h5", n, Dim, sim.time());
+    series.push_back({name + ".h5", n, sim.time()});
   };
   if (from == nullptr && options.snapshots) write(0);
   ProgressLine progress(s.case_name + " " + std::to_string(Dim) + "D n=" + number(s.resolution),
-                        s.end_time, options.quiet);
+                        s.end_time, options.quiet || !writer);
   for (int k = first; k <= s.snapshots; ++k) {
     const double t_out = k == s.snapshots ? s.end_time : s.end_time * k / s.snapshots;
     while (sim.time() < t_out) {
       const sv::StepReport r = sim.step(t_out);
       if (regularization.regularizer) regularization.regularizer->after_step(sim);
-      log.record(r.step, r.time, r.dt, sim.totals());
-      record.particle_steps += double(sim.n_real());
-      progress.update(std::size_t(r.step), r.time, r.dt, sim.n_real());
+      const sv::ConservedTotals<Dim> totals = sim.totals();
+      const std::size_t particles = sim.n_global();
+      if (log) log->record(r.step, r.time, r.dt, totals);
+      record.particle_steps += double(particles);
+      progress.update(std::size_t(r.step), r.time, r.dt, particles);
     }
     if (options.snapshots || k == s.snapshots) write(k);
     sim.sync_point();
   }
   progress.finish();
-  log.close();
+  if (!writer) return record.particle_steps;
+  log->close();
   sv::write_xdmf_series(folder / "snapshots.xmf", series, Dim);
   return record.particle_steps;
 }
@@ -399,7 +418,7 @@ void record_finished_run(const sv::Simulation<Dim>& sim, const Regularization<Di
     run["regularization"] = regularization_record(regularization, sim);
   run["steps"] = sim.state().step;
   run["particle_steps"] = particle_steps;
-  run["final_particles"] = sim.n_real();
+  run["final_particles"] = sim.n_global();
   if (sim.boundary_spec().open()) {
     const auto f = sim.net_flux();
     run["open_boundaries"] = {{"joined", sim.particles_joined()},
@@ -410,6 +429,34 @@ void record_finished_run(const sv::Simulation<Dim>& sim, const Regularization<Di
   }
   run["neighbour_rebuilds"] = sim.neighbour_rebuilds();
   run["mean_neighbours"] = sim.mean_neighbours();
+  run["ranks"] = sv::Communicator::world().size();
+  if (const auto* d = sim.decomposition()) {
+    const double mine[3] = {double(sim.n_real()), double(d->halo_size()),
+                            double(d->comm().bytes_sent())};
+    const auto all = d->comm().all_gather(mine);
+    std::vector<double> owned, halo;
+    double bytes = 0.0;
+    for (const auto& r : all) {
+      owned.push_back(r[0]);
+      halo.push_back(r[1]);
+      bytes += r[2];
+    }
+    const double steps = std::max<double>(1.0, double(sim.state().step));
+    run["decomposition"] = {{"curve", "morton"},
+                            {"particles", owned},
+                            {"halo", halo},
+                            {"imbalance", d->stats().imbalance},
+                            {"rebalances", d->comm().sum(std::int64_t(d->stats().rebalances))},
+                            {"migrated", d->comm().sum(std::int64_t(d->stats().migrations))},
+                            {"bytes_sent_per_step", bytes / steps}};
+  }
+}
+
+// The run decomposed over the world's ranks when there are several.
+sv::SimulationOptions simulation_options(const CaseSettings& s) {
+  sv::SimulationOptions o = s.options;
+  if (sv::Communicator::world().parallel()) o.comm = &sv::Communicator::world();
+  return o;
 }
 
 class Stopwatch {
@@ -428,7 +475,7 @@ void simulate(PreparedCase<Dim>& prepared, const std::optional<ExactSolution>& e
               const RunOptions& options, const Stopwatch& clock, RunOutcome& outcome) {
   const CaseSettings& s = prepared.settings;
   sv::Simulation<Dim> sim(std::move(prepared.initial.particles), prepared.boundary, s.scheme,
-                          s.options);
+                          simulation_options(s));
   Regularization<Dim> regularization;
   start_regularization(prepared, sim, regularization);
   const double particle_steps =
@@ -447,7 +494,7 @@ void simulate_from(PreparedCase<Dim>& prepared, const std::optional<ExactSolutio
                    RunOutcome& outcome) {
   const CaseSettings& s = prepared.settings;
   sv::Simulation<Dim> sim(std::move(from.snapshot.particles), prepared.boundary, s.scheme,
-                          s.options, from.state.state, from.state.initial);
+                          simulation_options(s), from.state.state, from.state.initial);
   sim.restore_tallies(from.state.tallies);
   if (!from.snapshot.departed.empty()) sim.restore_departed(std::move(from.snapshot.departed));
   Regularization<Dim> regularization;
@@ -463,6 +510,7 @@ void simulate_from(PreparedCase<Dim>& prepared, const std::optional<ExactSolutio
 // The run's files: errors and metrics of a finished run, run.json always; and the summary.
 void write_outcome(RunOutcome& outcome, const CaseSettings& s, std::size_t particles,
                    double wall_s) {
+  if (!sv::Communicator::world().root()) return;  // rank 0 writes a decomposed run's files
   nlohmann::json& run = outcome.run;
   run["wall_s"] = wall_s;
   if (run.contains("particle_steps")) {
@@ -485,6 +533,15 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
   const std::optional<ExactSolution> exact = prepared.problem->exact_solution(prepared);
   if (options.threads > 0) omp_set_num_threads(options.threads);
 
+  if (sv::Communicator::world().parallel()) {
+    std::string what;
+    if (prepared.regularization) what = "Regularized SPH (variant " + s.variant + ")";
+    if (prepared.boundary.extended()) what = "the open faces and bodies of " + s.case_name;
+    if (prepared.boundary.corner_fix.options.enabled) what = "the corner fix";
+    if (!what.empty())
+      throw ParameterError(what + " is not decomposed over MPI ranks yet: run it on one rank "
+                                  "(without mpirun)");
+  }
   RunOutcome outcome;
   outcome.folder = options.out_root / run_folder_name(s.case_name, Dim, s.variant, s.resolution);
   std::optional<RestartPoint<Dim>> from;

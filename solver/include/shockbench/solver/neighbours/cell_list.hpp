@@ -64,6 +64,7 @@
 #include <shockbench/solver/core/box.hpp>
 #include <shockbench/solver/core/particle_set.hpp>
 #include <shockbench/solver/neighbours/neighbour_list.hpp>
+#include <shockbench/solver/parallel/communicator.hpp>
 
 namespace shockbench::solver {
 
@@ -113,7 +114,11 @@ class CellList {
     // (*) holds, with a relative safety margin of 1e-12 against round-off.
     bool lists_hold() const { return valid && 2.0 * spread <= slack - 1e-12 * std::abs(slack); }
   };
-  Drift drift(const ParticleSet<Dim>& particles, std::size_t n_anchored = 0) const;
+  // With `comm` (a decomposed run: each rank's set of owned, halo and image particles), the
+  // extremes are taken over every rank's set, whose union is the serial run's: every rank gets
+  // the drift the serial run measures.
+  Drift drift(const ParticleSet<Dim>& particles, std::size_t n_anchored = 0,
+              const Communicator* comm = nullptr) const;
 
   // True when the lists of the last build may miss a true neighbour of the current particles:
   // criterion (*) above fails, or the number of particles changed.

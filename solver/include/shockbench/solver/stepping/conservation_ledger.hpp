@@ -59,7 +59,12 @@ class ConservationLedger {
                                      const ConservedTotals<Dim>& after);
   // After a step: stores I in the state and updates worst() with the balance of `now`; with
   // fluxes, the net flux and W are part of the balance.
-  void track(const ConservedTotals<Dim>& now, RunState& state, bool fluxes);
+  // Decomposed over ranks, `now` is the global totals and `global_impulse` the sum of every
+  // rank's impulse() (each rank books the sources on its own particles).
+  void track(const ConservedTotals<Dim>& now, RunState& state, bool fluxes,
+             const Vec<Dim>* global_impulse = nullptr);
+  // A restart over several ranks: the impulse so far is booked on one rank only.
+  void clear_impulse() { impulse_ = Vec<Dim>::Zero(); }
 
   // Net flux F_in - F_out through the open faces so far.
   static ConservedTotals<Dim> net_flux(const RunState& state);

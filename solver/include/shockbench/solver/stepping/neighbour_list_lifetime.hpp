@@ -34,8 +34,9 @@ class NeighbourListLifetime {
 
   // The drift of the particles since the last build, the first n_anchored being the parents of
   // boundary images (CellList::drift).
-  Drift drift(const ParticleSet<Dim>& particles, std::size_t n_anchored) const {
-    return cells_.drift(particles, n_anchored);
+  Drift drift(const ParticleSet<Dim>& particles, std::size_t n_anchored,
+              const Communicator* comm = nullptr) const {
+    return cells_.drift(particles, n_anchored, comm);
   }
   // Whether the lists must be rebuilt before an evaluation. The boundary images are complete
   // while every parent moved by no more than the slack (see simulation.cpp).

@@ -47,6 +47,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include <shockbench/solver/boundaries/boundary_spec.hpp>
@@ -55,6 +56,7 @@
 #include <shockbench/solver/core/scheme.hpp>
 #include <shockbench/solver/hydro/density.hpp>
 #include <shockbench/solver/hydro/forces.hpp>
+#include <shockbench/solver/parallel/domain_decomposition.hpp>
 #include <shockbench/solver/stepping/boundary_blocks.hpp>
 #include <shockbench/solver/stepping/conservation_ledger.hpp>
 #include <shockbench/solver/stepping/integrator.hpp>
@@ -74,6 +76,11 @@ struct SimulationOptions {
   // lattice spoil the plateau behind an exit (docs/design-notes.md). A case can turn it off
   // (Run: defer_removals); the wedge's case file does, and says why.
   bool defer_removals = true;
+  // Ranks to decompose the run over (domain_decomposition.hpp); null or one rank: none. Every
+  // rank passes the whole initial (or restart) set and keeps its share. Open faces, bodies and
+  // remaps are not decomposed yet (the constructor refuses them).
+  const Communicator* comm = nullptr;
+  double rebalance_threshold = 0.05;  // imbalance that makes the domains be cut again
 };
 
 template <int Dim>
@@ -120,7 +127,7 @@ class Simulation {
   double corner_fix_energy() const { return ledger_.corner_fix_energy(); }
   const SimulationOptions& options() const { return options_; }
   const ConservedTotals<Dim>& initial_totals() const { return ledger_.initial(); }
-  ConservedTotals<Dim> totals() const { return conserved_totals(particles_, n_real_); }
+  ConservedTotals<Dim> totals() const;  // over every rank when decomposed (collective)
   // Largest |error| over the run so far (relative, as in conservation_errors); the momentum
   // error is that of the balance P - P0 - I.
   const ConservationErrors<Dim>& worst_errors() const { return ledger_.worst(); }
@@ -144,6 +151,15 @@ class Simulation {
   RunTallies<Dim> tallies() const;
   void restore_tallies(const RunTallies<Dim>& tallies);
 
+  // Decomposed runs (SimulationOptions::comm). n_real() and particles() are this rank's owned
+  // particles; these are collective: every rank calls them.
+  bool decomposed() const { return domain_.has_value(); }
+  const DomainDecomposition<Dim>* decomposition() const { return domain_ ? &*domain_ : nullptr; }
+  std::size_t n_global() const;
+  // The real particles of every rank on rank 0, in id order (a serial run: a copy of the reals
+  // in their own order); empty on the other ranks.
+  ParticleSet<Dim> gathered() const;
+
  private:
   void start(BoundarySpec<Dim> boundary, double time, std::int64_t rows_joined);
   void evaluate(double dt_since_previous, StepReport& report);
@@ -151,6 +167,10 @@ class Simulation {
   void make_boundary_blocks(StepReport& report);
   void exchange_open_boundaries(StepReport& report);
   void corner_fix(StepReport& report);
+  void decompose(const BoundarySpec<Dim>& boundary);
+  // Throws on every rank when check_finite_and_positive fails on any (the first failing rank's
+  // message).
+  void check_everywhere() const;
 
   ParticleSet<Dim> particles_;
   std::size_t n_real_ = 0;
@@ -165,6 +185,7 @@ class Simulation {
   IntegratorScratch<Dim> scratch_;
   DensityWorkspace<Dim> density_work_;
   ForceWorkspace<Dim> force_work_;
+  std::optional<DomainDecomposition<Dim>> domain_;
 };
 
 }  // namespace shockbench::solver

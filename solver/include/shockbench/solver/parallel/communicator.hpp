@@ -1,0 +1,76 @@
+#pragma once
+// The ranks of a run and the collective operations a decomposed Simulation needs, over MPI
+// (docs/architecture.md, "MPI"). The program is the same with and without a launcher: MPI is
+// initialised only when the process was started by one (mpirun, mpiexec, srun), otherwise the
+// world is one rank and no MPI call is made.
+//
+// Sums are deterministic: every rank's part is gathered to every rank and added in rank order,
+// so the result does not depend on message arrival and is the same on every rank.
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace shockbench::solver {
+
+class Communicator {
+ public:
+  // The world of this process: one rank unless MPI was initialised by an MpiSession.
+  static const Communicator& world();
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool parallel() const { return size_ > 1; }
+  bool root() const { return rank_ == 0; }
+
+  double sum(double value) const;
+  void sum(std::span<double> values) const;  // element-wise, in place
+  std::int64_t sum(std::int64_t value) const;
+  double min(double value) const;
+  double max(double value) const;
+  bool any(bool value) const;
+  bool all(bool value) const { return !any(!value); }
+  // Every rank's values, in rank order (counts may differ).
+  std::vector<std::vector<double>> all_gather(std::span<const double> values) const;
+  // Every rank's values on the root, in rank order (empty elsewhere).
+  std::vector<std::vector<double>> gather(std::span<const double> values, int root) const;
+  // send[r] goes to rank r; returns what each rank sent here, by source rank.
+  std::vector<std::vector<double>> all_to_all(const std::vector<std::vector<double>>& send) const;
+  // The root's text on every rank.
+  std::string broadcast(const std::string& text, int root) const;
+  void barrier() const;
+
+  // Bytes this rank has sent through all_to_all since it began (the halo and migration traffic).
+  std::size_t bytes_sent() const { return bytes_sent_; }
+
+ private:
+  friend class MpiSession;
+  int rank_ = 0;
+  int size_ = 1;
+  mutable std::size_t bytes_sent_ = 0;
+};
+
+// Initialises MPI for the life of the program when a launcher started it; finalises it at the
+// end. Construct one in main, before anything asks for Communicator::world().
+class MpiSession {
+ public:
+  MpiSession(int& argc, char**& argv);
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+
+  // True when the environment says a launcher started this process.
+  static bool launched();
+  // Ends every rank at once with `status` (a rank that cannot go on).
+  [[noreturn]] static void abort(int status);
+
+ private:
+  bool initialised_ = false;
+};
+
+// Whether the build has MPI (SHOCKBENCH_MPI).
+bool built_with_mpi();
+
+}  // namespace shockbench::solver

@@ -1,0 +1,238 @@
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+
+#include <shockbench/solver/parallel/communicator.hpp>
+
+#if SHOCKBENCH_HAVE_MPI
+// The C API only: the deprecated C++ bindings would need libmpi_cxx.
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
+#include <mpi.h>
+#endif
+
+namespace shockbench::solver {
+namespace {
+
+Communicator& world_instance() {
+  static Communicator world;
+  return world;
+}
+
+#if SHOCKBENCH_HAVE_MPI
+void check(int code, const char* what) {
+  if (code != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
+}
+#endif
+
+}  // namespace
+
+const Communicator& Communicator::world() {
+  return world_instance();
+}
+
+bool built_with_mpi() {
+  return SHOCKBENCH_HAVE_MPI != 0;
+}
+
+bool MpiSession::launched() {
+  // Open MPI, MPICH/Hydra, PMIx and Slurm set these in every process they start.
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "SLURM_NTASKS"}) {
+    if (std::getenv(name) != nullptr) return true;
+  }
+  return false;
+}
+
+MpiSession::MpiSession([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {
+#if SHOCKBENCH_HAVE_MPI
+  if (!launched()) return;
+  int provided = 0;
+  // OpenMP threads stay inside a rank and only the main thread calls MPI.
+  check(MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
+  initialised_ = true;
+  Communicator& w = world_instance();
+  MPI_Comm_rank(MPI_COMM_WORLD, &w.rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &w.size_);
+#endif
+}
+
+MpiSession::~MpiSession() {
+#if SHOCKBENCH_HAVE_MPI
+  if (initialised_) MPI_Finalize();
+#endif
+}
+
+void MpiSession::abort(int status) {
+#if SHOCKBENCH_HAVE_MPI
+  int initialised = 0;
+  MPI_Initialized(&initialised);
+  if (initialised) MPI_Abort(MPI_COMM_WORLD, status);
+#endif
+  std::exit(status);
+}
+
+std::vector<std::vector<double>> Communicator::all_gather(std::span<const double> values) const {
+  std::vector<std::vector<double>> out(size_);
+  if (size_ == 1) {
+    out[0].assign(values.begin(), values.end());
+    return out;
+  }
+#if SHOCKBENCH_HAVE_MPI
+  const int mine = static_cast<int>(values.size());
+  std::vector<int> counts(size_), offsets(size_);
+  check(MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD),
+        "MPI_Allgather");
+  int total = 0;
+  for (int r = 0; r < size_; ++r) {
+    offsets[r] = total;
+    total += counts[r];
+  }
+  std::vector<double> all(static_cast<std::size_t>(total));
+  check(MPI_Allgatherv(values.data(), mine, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                       MPI_DOUBLE, MPI_COMM_WORLD),
+        "MPI_Allgatherv");
+  for (int r = 0; r < size_; ++r)
+    out[r].assign(all.begin() + offsets[r], all.begin() + offsets[r] + counts[r]);
+#endif
+  return out;
+}
+
+std::vector<std::vector<double>> Communicator::gather(std::span<const double> values,
+                                                      [[maybe_unused]] int root) const {
+  if (size_ == 1) return {std::vector<double>(values.begin(), values.end())};
+  std::vector<std::vector<double>> out;
+#if SHOCKBENCH_HAVE_MPI
+  const int mine = static_cast<int>(values.size());
+  std::vector<int> counts(size_), offsets(size_);
+  check(MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, root, MPI_COMM_WORLD),
+        "MPI_Gather");
+  int total = 0;
+  for (int r = 0; r < size_; ++r) {
+    offsets[r] = total;
+    total += counts[r];
+  }
+  std::vector<double> all(rank_ == root ? static_cast<std::size_t>(total) : 0);
+  check(MPI_Gatherv(values.data(), mine, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                    MPI_DOUBLE, root, MPI_COMM_WORLD),
+        "MPI_Gatherv");
+  if (rank_ == root) {
+    out.resize(size_);
+    for (int r = 0; r < size_; ++r)
+      out[r].assign(all.begin() + offsets[r], all.begin() + offsets[r] + counts[r]);
+  }
+#endif
+  return out;
+}
+
+void Communicator::sum(std::span<double> values) const {
+  if (size_ == 1) return;
+  const auto parts = all_gather(values);
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    double s = 0.0;
+    for (int r = 0; r < size_; ++r) s += parts[r][k];  // rank order: the same bits everywhere
+    values[k] = s;
+  }
+}
+
+double Communicator::sum(double value) const {
+  sum(std::span<double>(&value, 1));
+  return value;
+}
+
+std::int64_t Communicator::sum(std::int64_t value) const {
+  if (size_ == 1) return value;
+  std::int64_t total = value;
+#if SHOCKBENCH_HAVE_MPI
+  check(MPI_Allreduce(&value, &total, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
+#endif
+  return total;
+}
+
+double Communicator::min(double value) const {
+  if (size_ == 1) return value;
+  double out = value;
+#if SHOCKBENCH_HAVE_MPI
+  check(MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD), "MPI_Allreduce");
+#endif
+  return out;
+}
+
+double Communicator::max(double value) const {
+  if (size_ == 1) return value;
+  double out = value;
+#if SHOCKBENCH_HAVE_MPI
+  check(MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD), "MPI_Allreduce");
+#endif
+  return out;
+}
+
+bool Communicator::any(bool value) const {
+  if (size_ == 1) return value;
+  int in = value ? 1 : 0, out = in;
+#if SHOCKBENCH_HAVE_MPI
+  check(MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD), "MPI_Allreduce");
+#endif
+  return out != 0;
+}
+
+std::vector<std::vector<double>> Communicator::all_to_all(
+    const std::vector<std::vector<double>>& send) const {
+  if (static_cast<int>(send.size()) != size_)
+    throw std::invalid_argument("all_to_all: one send buffer per rank is needed");
+  std::vector<std::vector<double>> out(size_);
+  if (size_ == 1) {
+    out[0] = send[0];
+    return out;
+  }
+#if SHOCKBENCH_HAVE_MPI
+  std::vector<int> send_counts(size_), recv_counts(size_), send_offsets(size_), recv_offsets(size_);
+  int send_total = 0;
+  for (int r = 0; r < size_; ++r) {
+    send_counts[r] = static_cast<int>(send[r].size());
+    send_offsets[r] = send_total;
+    send_total += send_counts[r];
+    if (r != rank_) bytes_sent_ += send[r].size() * sizeof(double);
+  }
+  check(
+      MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, MPI_COMM_WORLD),
+      "MPI_Alltoall");
+  int recv_total = 0;
+  for (int r = 0; r < size_; ++r) {
+    recv_offsets[r] = recv_total;
+    recv_total += recv_counts[r];
+  }
+  std::vector<double> flat_send(static_cast<std::size_t>(send_total));
+  for (int r = 0; r < size_; ++r)
+    std::copy(send[r].begin(), send[r].end(), flat_send.begin() + send_offsets[r]);
+  std::vector<double> flat_recv(static_cast<std::size_t>(recv_total));
+  check(MPI_Alltoallv(flat_send.data(), send_counts.data(), send_offsets.data(), MPI_DOUBLE,
+                      flat_recv.data(), recv_counts.data(), recv_offsets.data(), MPI_DOUBLE,
+                      MPI_COMM_WORLD),
+        "MPI_Alltoallv");
+  for (int r = 0; r < size_; ++r)
+    out[r].assign(flat_recv.begin() + recv_offsets[r],
+                  flat_recv.begin() + recv_offsets[r] + recv_counts[r]);
+#endif
+  return out;
+}
+
+std::string Communicator::broadcast(const std::string& text, [[maybe_unused]] int root) const {
+  if (size_ == 1) return text;
+  std::string out = text;
+#if SHOCKBENCH_HAVE_MPI
+  long long length = static_cast<long long>(text.size());
+  check(MPI_Bcast(&length, 1, MPI_LONG_LONG, root, MPI_COMM_WORLD), "MPI_Bcast");
+  out.resize(static_cast<std::size_t>(length));
+  check(MPI_Bcast(out.data(), static_cast<int>(length), MPI_CHAR, root, MPI_COMM_WORLD),
+        "MPI_Bcast");
+#endif
+  return out;
+}
+
+void Communicator::barrier() const {
+#if SHOCKBENCH_HAVE_MPI
+  if (size_ > 1) MPI_Barrier(MPI_COMM_WORLD);
+#endif
+}
+
+}  // namespace shockbench::solver
