@@ -1,10 +1,12 @@
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <stdexcept>
 
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -64,9 +66,14 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
   // only when it is not synchronized with stdio; std::cerr is unit-buffered.
   std::cout.flush();
   std::fflush(nullptr);
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error(std::string("run_process: fork: ") + std::strerror(errno));
   if (pid == 0) {
+    // A child must not outlive a killed parent and go on writing into a folder that --resume is
+    // cleaning and re-running (the signal comes when the forking thread ends, which waits for us).
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(127);  // the parent died before the line above
     if (options.capture_stdout) {
       ::dup2(pipe_fds[1], STDOUT_FILENO);
       ::close(pipe_fds[0]);

@@ -87,7 +87,10 @@ RunOutcome execute(const PlannedRun& r, const SuiteRunOptions& o, int threads) {
                            / run_folder_name(r.request.case_name, r.request.dim, r.request.variant,
                                              r.request.resolution);
   fs::remove_all(final_folder, ec);
-  if (fs::exists(written / "run.json")) {
+  // A process killed after writing its run.json (while printing its summary) still died, so its
+  // run is failed, as documented, and --resume makes it again.
+  const bool killed = result.status >= 128;
+  if (!killed && fs::exists(written / "run.json")) {
     solver::write_file_atomically(written / "summary.txt", result.out);
     fs::rename(written, final_folder);
   } else {
@@ -169,8 +172,9 @@ std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& p
   for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  // Every run of this suite has ended, so what is left in .partial is a killed suite's.
   std::error_code ec;
-  fs::remove(options.out / "runs" / ".partial", ec);
+  fs::remove_all(options.out / "runs" / ".partial", ec);
   return outcomes;
 }
 

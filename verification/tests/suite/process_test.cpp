@@ -1,12 +1,18 @@
 // Running child processes (process.hpp): status, captured output, environment, arguments passed
-// as they are, and the order of the parent's buffered output and the child's.
+// as they are, the order of the parent's buffered output and the child's, and a child's death
+// with its parent.
 
+#include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
+#include <thread>
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <shockbench/testing/files.hpp>
@@ -54,6 +60,42 @@ TEST(Process, WhatWeWroteBeforeComesOutBeforeTheChildsOutput) {
   ::close(saved);
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(read_whole_file(file), "ours|stdio|theirs\n");
+}
+
+// A child does not outlive a parent that is killed: it would go on writing where the parent's
+// next run (a --resume) writes.
+TEST(Process, AChildDiesWithItsKilledParent) {
+  TemporaryFolder dir("process_orphan");
+  const auto pid_file = dir.path / "child.pid";
+  const pid_t parent = ::fork();
+  ASSERT_GE(parent, 0);
+  if (parent == 0) {
+    run_process({"sh", "-c",
+                 "echo $$ > " + pid_file.string() + ".tmp; mv " + pid_file.string() + ".tmp "
+                     + pid_file.string() + "; exec sleep 30"});
+    ::_exit(0);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  while (!std::filesystem::exists(pid_file)
+         && std::chrono::steady_clock::now() - start < std::chrono::seconds(10)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(parent, SIGKILL);
+  ::waitpid(parent, nullptr, 0);
+  ASSERT_TRUE(std::filesystem::exists(pid_file));
+  const pid_t child = std::stoi(read_whole_file(pid_file));
+  // Gone, or a zombie waiting for init to reap it: either way it runs no more.
+  const auto running = [&] {
+    const std::string stat = read_whole_file("/proc/" + std::to_string(child) + "/stat");
+    const auto close = stat.rfind(')');
+    return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] != 'Z';
+  };
+  const auto killed = std::chrono::steady_clock::now();
+  while (running() && std::chrono::steady_clock::now() - killed < std::chrono::seconds(5)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_FALSE(running()) << "the child outlived its killed parent";
+  if (running()) ::kill(child, SIGKILL);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <shockbench/testing/close_to.hpp>
+#include <shockbench/testing/files.hpp>
 #include <shockbench/verification/config/parameter_set.hpp>
 #include <shockbench/verification/suite/suite_results.hpp>
 #include <shockbench/verification/suite/suite_runner.hpp>
@@ -271,6 +272,40 @@ TEST(SuiteRunner, ARunWhoseProcessDiesFailsAloneAndTheSuiteGoesOn) {
   EXPECT_TRUE(fs::exists(out / "runs" / "sod-1d-standard-n100" / "run.json"));
   EXPECT_FALSE(fs::exists(out / "runs" / ".partial"));
   fs::remove_all(out);
+}
+
+// A run process killed by a signal has died even if it got as far as its run.json; what a
+// killed suite left in runs/.partial is gone once the next suite in that folder ends.
+TEST(SuiteRunner, ARunKilledAfterWritingItsResultsFailsAndLeftoversAreCleared) {
+  namespace fs = std::filesystem;
+  const shockbench::testing::TemporaryFolder dir("shockbench_suite_killed");
+  const fs::path program = dir.path / "writes_then_dies";
+  shockbench::testing::write_text(
+      program,
+      "#!/bin/sh\n"
+      "while [ $# -gt 0 ]; do case $1 in --dim) d=$2;; --resolution) n=$2;; --variant) v=$2;;\n"
+      "  --out) o=$2;; esac; shift; done\n"
+      "f=$o/sod-${d}d-$v-n$n; mkdir -p $f\n"
+      "echo '{\"status\": \"ok\"}' > $f/run.json; echo '[]' > $f/errors.json\n"
+      "echo '{}' > $f/metrics.json; kill -9 $$\n");
+  fs::permissions(program, fs::perms::owner_all);
+  const fs::path leftover =
+      dir.path / "out" / "runs" / ".partial" / "sod-1d-old" / "run.json.tmp.1";
+  shockbench::testing::write_text(leftover, "{");
+  SuiteSelection s;
+  s.cases = {"sod:1"};
+  const SuitePlan plan = plan_suite(CaseLibrary::embedded(), s, {});
+  SuiteRunOptions o;
+  o.out = dir.path / "out";
+  o.program = program;
+  o.jobs = 1;
+  const auto outcomes = run_suite(CaseLibrary::embedded(), plan, o, {});
+  ASSERT_EQ(outcomes.size(), plan.runs.size());
+  for (const auto& oc : outcomes) {
+    EXPECT_FALSE(oc.ok);
+    EXPECT_EQ(oc.error, "the run process was killed by signal 9");
+  }
+  EXPECT_FALSE(fs::exists(o.out / "runs" / ".partial"));
 }
 
 }  // namespace

@@ -24,9 +24,9 @@ struct ProcessResult {
   std::string out;  // standard output, when captured
 };
 
-// argv[0] is looked up in PATH unless it contains a '/'. Never throws for a failing program;
-// throws std::invalid_argument for an empty argv and std::runtime_error when no process can be
-// created at all.
+// argv[0] is looked up in PATH unless it contains a '/'. The child is killed (SIGKILL) if this
+// process dies first. Never throws for a failing program; throws std::invalid_argument for an
+// empty argv and std::runtime_error when no process can be created at all.
 ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOptions& options = {});
 
 }  // namespace shockbench::verification
