@@ -72,6 +72,9 @@ const fs::path& inputs() {
     case_folder(d / "ladder", sod_with("ladder_1d: [100]", "ladder_1d: [100, -200]"));
     case_folder(d / "bins", kSod + "  bins: 1\n");
     case_folder(d / "window", kSod + "  x_window: [0.4, -0.4]\n");
+    // Sod's shock is at x = 0.526 at t = 0.3, past the window (and the wall at 0.5).
+    case_folder(d / "misses",
+                sod_with("end_time: 0.2", "end_time: 0.3") + "  x_window: [-0.4, 0.4]\n");
     case_folder(d / "number_text", sod_with("p_right: 0.1", "p_right: 0.1.2"));
     case_folder(d / "flag", sod_with("Metrics:\n", "  calibrate_density: perhaps\nMetrics:\n"));
     write(d / "variants_bad" / "case.yaml", kSod);
@@ -246,6 +249,8 @@ std::vector<BadInput> corpus() {
                         "sod --set Run:defer_removals=perhaps",
                         "sod --resolution 1e15",
                         "sedov --dim 3 --resolution 1e6",
+                        "sedov --dim 3 --resolution 16 --set "
+                        "InitialConditions:gamma=1.6666666666666667 --set Case:end_time=0.1",
                         "sod --out {in}/a_file/below",
                         "sod --cases {in}/nosuch",
                         "sod --cases {in}/a_file",
@@ -257,7 +262,7 @@ std::vector<BadInput> corpus() {
        {"syntax",     "empty",  "binary",      "list",      "unknown_section", "unknown_key",
         "wrong_type", "nested", "nan",         "inf",       "negative",        "gamma",
         "problem",    "dims",   "end_time",    "diaphragm", "lattice",         "ladder",
-        "bins",       "window", "number_text", "flag",      "variants_bad"}) {
+        "bins",       "window", "number_text", "flag",      "variants_bad",    "misses"}) {
     add(std::string("run case --cases {in}/") + d + " --quiet --out {out}");
   }
   // verify and compare.
@@ -282,6 +287,7 @@ std::vector<BadInput> corpus() {
                         "--gates {in}/gates/order_one_rung.yaml",
                         "--gates {in}/a_folder",
                         "--cases {in}/syntax",
+                        "--cases {in}/misses",
                         "--out {in}/a_file/below",
                         "--bogus"}) {
     add(std::string("verify ") + v + " --quiet --no-report --out {out}");

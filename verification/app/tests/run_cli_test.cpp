@@ -55,7 +55,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"sod --dim 3 --set InitialConditions:lattice_3d=hexagonal", "lattice_3d"},
         BadInput{"sedov --dim 1", "case sedov runs in 2, 3 dimensions"},
         BadInput{"sod --set Case:problem=wedge", "--dim: case sod runs in 2 dimensions only"},
-        BadInput{"sod --threads 0", "--threads: 0 is out of range"}),
+        BadInput{"sod --threads 0", "--threads: 0 is out of range"},
+        BadInput{"sedov --dim 3 --resolution 16 --set InitialConditions:gamma=1.6666666666666667 "
+                 "--set Case:end_time=0.1",
+                 "cases/sedov.yaml: Metrics:r_window [0, 0.45] does not contain the shock at r = "
+                 "0.4585 at t = 0.1 (gamma 1.66667) with a margin of 2% of its width (0.009): "
+                 "widen the window or shorten Case:end_time"}),
     [](const ::testing::TestParamInfo<BadInput>& info) {
       return "Case" + std::to_string(info.index);
     });

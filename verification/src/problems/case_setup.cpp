@@ -5,6 +5,7 @@
 
 #include <shockbench/verification/config/case_regularization.hpp>
 #include <shockbench/verification/config/memory_check.hpp>
+#include <shockbench/verification/config/number_text.hpp>
 #include <shockbench/verification/problems/case_setup.hpp>
 #include <shockbench/verification/problems/problem_registry.hpp>
 
@@ -130,7 +131,40 @@ double memory_limit(ParameterSet& p) {
                                       : available_memory_bytes();
 }
 
+// The window key, its source and the end time key of the case, for check_metric_window.
+MetricWindowContext window_context(const ParameterSet& p, const CaseSettings& s) {
+  MetricWindowContext c;
+  c.window_key = s.metrics.profile == ProfileCoordinate::x ? "x_window" : "r_window";
+  c.window_source = p.source_of("Metrics", c.window_key);
+  if (c.window_source.empty()) c.window_source = "case " + s.case_name;
+  c.window_key = "Metrics:" + c.window_key;
+  c.end_time_key = "Case:" + key_for_dim(p, "Case", "end_time", s.dim);
+  c.end_time = s.end_time;
+  c.gamma = s.scheme.gamma;
+  return c;
+}
+
 }  // namespace
+
+void check_metric_window(const std::vector<MetricFeature>& features, const MetricsSpec& spec,
+                         const MetricWindowContext& context) {
+  const double margin = kFeatureMarginFraction * (spec.window_hi - spec.window_lo);
+  const bool lower_edge = spec.profile == ProfileCoordinate::x || spec.window_lo > 0.0;
+  const char* coordinate = spec.profile == ProfileCoordinate::x ? "x" : "r";
+  for (const auto& f : features) {
+    const bool below = lower_edge && f.position < spec.window_lo + margin;
+    const bool above = f.position > spec.window_hi - margin;
+    if (!below && !above) continue;
+    throw ParameterError(
+        context.window_source + ": " + context.window_key + " [" + formatted("%g", spec.window_lo)
+        + ", " + formatted("%g", spec.window_hi) + "] does not contain " + f.name + " at "
+        + coordinate + " = " + formatted("%.4g", f.position) + " at t = "
+        + formatted("%g", context.end_time) + " (gamma " + formatted("%g", context.gamma)
+        + ") with a margin of " + formatted("%g", 100 * kFeatureMarginFraction) + "% of its width ("
+        + formatted("%.3g", margin) + "): widen the window or " + (above ? "shorten " : "change ")
+        + context.end_time_key);
+  }
+}
 
 int resolve_dimension(const CaseLibrary& library, const CaseRequest& request) {
   ParameterSet p = library.case_parameters(request.case_name);
@@ -173,6 +207,11 @@ PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& re
   out.initial = out.problem->initial_state(out);
   out.boundary = out.problem->boundaries(out);
   p.check_all_used();
+  // A metric whose window misses its feature would judge the run on the wrong part of it.
+  if (const auto exact = out.problem->exact_solution(out)) {
+    check_metric_window(out.problem->metric_features(*exact, s.end_time, s.metrics), s.metrics,
+                        window_context(p, s));
+  }
   return out;
 }
 

@@ -54,6 +54,11 @@ class Noh final : public AnyDimensionProblem<Noh> {
     return ExactSolution(ref::NohSolution(q));
   }
 
+  std::vector<MetricFeature> metric_features(const ExactSolution& exact, double t,
+                                             const MetricsSpec&) const override {
+    return {{"the shock", exact.jump_positions(t).back()}};
+  }
+
   // The post-shock density outside the wall-heating region.
   nlohmann::json metrics(const SampledExact& s, const ExactSolution& exact, double t,
                          const MetricsSpec&) const override {

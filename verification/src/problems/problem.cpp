@@ -47,6 +47,11 @@ std::optional<ExactSolution> Problem::exact_solution(const PreparedCase<3>&) con
   return {};
 }
 
+std::vector<MetricFeature> Problem::metric_features(const ExactSolution&, double,
+                                                    const MetricsSpec&) const {
+  return {};
+}
+
 nlohmann::json Problem::metrics(const SampledExact&, const ExactSolution&, double,
                                 const MetricsSpec&) const {
   return nlohmann::json::object();

@@ -63,6 +63,11 @@ class Sedov final : public AnyDimensionProblem<Sedov> {
     return ExactSolution(ref::SedovSolution(q));
   }
 
+  std::vector<MetricFeature> metric_features(const ExactSolution& exact, double t,
+                                             const MetricsSpec&) const override {
+    return {{"the shock", exact.jump_positions(t).back()}};
+  }
+
   // The shock radius (the peak of the binned radial density) and the peak density.
   nlohmann::json metrics(const SampledExact& s, const ExactSolution& exact, double t,
                          const MetricsSpec& spec) const override {

@@ -1,7 +1,9 @@
 // The Sod shock tube (docs/method.md sec. 4.4): two states at rest either side of a diaphragm,
 // judged against the exact Riemann solution along x.
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <memory>
 
 #include "problems/case_keys.hpp"
@@ -86,6 +88,33 @@ class Sod final : public AnyDimensionProblem<Sod> {
                p.number(kIC, "p_right", Range{})};
     r.x0 = p.number(kIC, "x_diaphragm", Range{});
     return ExactSolution(ref::RiemannSolution(r));
+  }
+
+  // What the metrics along x read: the star state lies between the contact and the left wave's
+  // end next to it, the contact's width is taken between the contact's neighbours, and the
+  // shock's position is that of the first shock right of the contact.
+  std::vector<MetricFeature> metric_features(const ExactSolution& exact, double t,
+                                             const MetricsSpec& spec) const override {
+    if (spec.profile != ProfileCoordinate::x) return {};
+    const auto jumps = exact.jumps(t);
+    const auto contact = std::find_if(jumps.begin(), jumps.end(), [](const ref::Jump& j) {
+      return j.kind == ref::JumpKind::contact;
+    });
+    if (contact == jumps.end()) return {};
+    const auto shock = std::find_if(
+        contact, jumps.end(), [](const ref::Jump& j) { return j.kind == ref::JumpKind::shock; });
+    std::vector<const ref::Jump*> used;
+    if (contact != jumps.begin()) used.push_back(&*std::prev(contact));
+    used.push_back(&*contact);
+    if (std::next(contact) != jumps.end()) used.push_back(&*std::next(contact));
+    if (shock != jumps.end() && shock != std::next(contact)) used.push_back(&*shock);
+    std::vector<MetricFeature> features;
+    for (const ref::Jump* j : used) {
+      std::string kind(ref::to_string(j->kind));
+      std::replace(kind.begin(), kind.end(), '_', ' ');
+      features.push_back({"the " + kind, j->position});
+    }
+    return features;
   }
 
   // The exact jumps; along x also the contact's width, the star state and the shock's position.

@@ -53,6 +53,27 @@ struct PreparedCase {
   ParameterSet parameters;                 // the resolved configuration, every key read
 };
 
+// How far inside the metrics window a feature must lie at the end time, as a fraction of the
+// window's width on each side: unlike a count of smoothing lengths it does not depend on the
+// resolution, so a case passes or fails on every rung of its ladders alike.
+inline constexpr double kFeatureMarginFraction = 0.02;
+
+// What the message of check_metric_window names: the window's key and where it was given, the
+// end time with the key that set it, and the gas.
+struct MetricWindowContext {
+  std::string window_key;     // "Metrics:r_window"
+  std::string window_source;  // "sedov.yaml", "--set"
+  std::string end_time_key;   // "Case:end_time_3d"
+  double end_time = 0.0;
+  double gamma = 0.0;
+};
+
+// Throws ParameterError, in one line naming the window and the feature, if a feature lies
+// outside the window narrowed by the margin on each side; a radial window's lower edge at
+// r <= 0 is no edge (r is never below it) and narrows nothing.
+void check_metric_window(const std::vector<MetricFeature>& features, const MetricsSpec& spec,
+                         const MetricWindowContext& context);
+
 // The dimension a request runs in (the case's first if the request says 0); throws
 // ParameterError if the case does not offer it.
 int resolve_dimension(const CaseLibrary& library, const CaseRequest& request);

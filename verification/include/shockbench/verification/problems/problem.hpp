@@ -27,6 +27,14 @@ namespace shockbench::verification {
 
 struct CaseSettings;
 struct MetricsSpec;
+
+// A feature of the exact solution that a problem's metrics read (a shock, a contact, a
+// rarefaction's tail) and its position in the profile coordinate at one time.
+struct MetricFeature {
+  std::string name;  // "the shock", "the contact", "the rarefaction tail"
+  double position = 0.0;
+};
+
 struct SampledExact;
 template <int Dim>
 struct PreparedCase;
@@ -62,6 +70,11 @@ class Problem {
   virtual std::optional<ExactSolution> exact_solution(const PreparedCase<1>& prepared) const;
   virtual std::optional<ExactSolution> exact_solution(const PreparedCase<2>& prepared) const;
   virtual std::optional<ExactSolution> exact_solution(const PreparedCase<3>& prepared) const;
+
+  // The features of the exact solution at time t that metrics() reads, which the metrics
+  // window must contain (check_metric_window, case_setup.hpp); the default has none.
+  virtual std::vector<MetricFeature> metric_features(const ExactSolution& exact, double t,
+                                                     const MetricsSpec& spec) const;
 
   // The metrics.json figures of a problem with an exact solution, from the final particles
   // sampled against it at time t; the default has none (an empty object).
