@@ -45,6 +45,7 @@ add_subdirectory(solver)
 add_subdirectory(verification)
 add_subdirectory(perf)
 add_subdirectory(reports)
+add_subdirectory(python)
 add_subdirectory(testing/fuzz)
 
 # The module graph drawn from the includes: arrows only inward, no cycles (docs/architecture.md).
