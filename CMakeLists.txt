@@ -47,6 +47,7 @@ add_subdirectory(perf)
 add_subdirectory(reports)
 add_subdirectory(python)
 add_subdirectory(testing/fuzz)
+include(cmake/ShockBenchInstall.cmake) # install rules and the package test, once every target exists
 
 # The module graph drawn from the includes: arrows only inward, no cycles (docs/architecture.md).
 add_test(NAME layout.includes_point_inward
