@@ -26,24 +26,6 @@ double optional_attribute(const AttributeList& list, const std::string& key) {
   return 0.0;
 }
 
-template <int Dim>
-void record_errors(AttributeList& a, const std::string& prefix, const ConservationErrors<Dim>& e) {
-  a.emplace_back(prefix + "Mass", e.mass);
-  for (int k = 0; k < Dim; ++k)
-    a.emplace_back(prefix + "Momentum" + std::to_string(k), e.momentum[k]);
-  a.emplace_back(prefix + "Energy", e.energy);
-}
-
-template <int Dim>
-ConservationErrors<Dim> read_errors(const AttributeList& a, const std::string& prefix) {
-  ConservationErrors<Dim> e;
-  e.mass = optional_attribute(a, prefix + "Mass");
-  for (int k = 0; k < Dim; ++k)
-    e.momentum[k] = optional_attribute(a, prefix + "Momentum" + std::to_string(k));
-  e.energy = optional_attribute(a, prefix + "Energy");
-  return e;
-}
-
 // A count stored as int64; a negative or fractional one is a corrupt file.
 std::size_t optional_count(const AttributeList& a, const std::string& key) {
   const double v = optional_attribute(a, key);
@@ -53,6 +35,34 @@ std::size_t optional_count(const AttributeList& a, const std::string& key) {
 }
 
 }  // namespace
+
+template <int Dim>
+void add_error_attributes(AttributeList& list, const std::string& prefix,
+                          const ConservationErrors<Dim>& e) {
+  list.emplace_back(prefix + "Mass", e.mass);
+  for (int k = 0; k < Dim; ++k)
+    list.emplace_back(prefix + "Momentum" + std::to_string(k), e.momentum[k]);
+  list.emplace_back(prefix + "Energy", e.energy);
+}
+
+template <int Dim>
+ConservationErrors<Dim> error_attributes(const AttributeList& list, const std::string& prefix,
+                                         std::optional<double> fallback, const std::string& where) {
+  auto read = [&](const std::string& key) {
+    for (const auto& [k, v] : list) {
+      if (k != key) continue;
+      if (const double* d = std::get_if<double>(&v)) return *d;
+      break;
+    }
+    if (fallback) return *fallback;
+    throw std::runtime_error("restart: " + where + " " + key + " is missing or not a number");
+  };
+  ConservationErrors<Dim> e;
+  e.mass = read(prefix + "Mass");
+  for (int k = 0; k < Dim; ++k) e.momentum[k] = read(prefix + "Momentum" + std::to_string(k));
+  e.energy = read(prefix + "Energy");
+  return e;
+}
 
 template <int Dim>
 void record_run_state(const Simulation<Dim>& simulation, SnapshotMetadata<Dim>& metadata) {
@@ -84,8 +94,8 @@ void record_run_state(const Simulation<Dim>& simulation, SnapshotMetadata<Dim>& 
     a.emplace_back("BoundaryWork", s.boundary_work);
   }
   const RunTallies<Dim> t = simulation.tallies();
-  record_errors<Dim>(a, "Worst", t.worst);
-  record_errors<Dim>(a, "RemapDrift", t.remap_drift);
+  add_error_attributes<Dim>(a, "Worst", t.worst);
+  add_error_attributes<Dim>(a, "RemapDrift", t.remap_drift);
   a.emplace_back("Remaps", std::int64_t(t.remaps));
   a.emplace_back("NeighbourRebuilds", std::int64_t(t.neighbour_rebuilds));
   a.emplace_back("ParticlesJoined", std::int64_t(t.particles_joined));
@@ -117,8 +127,8 @@ RestartState<Dim> restart_state(const SnapshotMetadata<Dim>& metadata) {
   r.state.net_kinetic = optional_attribute(a, "NetKinetic");
   r.state.net_thermal = optional_attribute(a, "NetThermal");
   r.state.boundary_work = optional_attribute(a, "BoundaryWork");
-  r.tallies.worst = read_errors<Dim>(a, "Worst");
-  r.tallies.remap_drift = read_errors<Dim>(a, "RemapDrift");
+  r.tallies.worst = error_attributes<Dim>(a, "Worst", 0.0, "/RunState");
+  r.tallies.remap_drift = error_attributes<Dim>(a, "RemapDrift", 0.0, "/RunState");
   r.tallies.remaps = optional_count(a, "Remaps");
   r.tallies.neighbour_rebuilds = optional_count(a, "NeighbourRebuilds");
   r.tallies.particles_joined = optional_count(a, "ParticlesJoined");
@@ -127,6 +137,15 @@ RestartState<Dim> restart_state(const SnapshotMetadata<Dim>& metadata) {
   return r;
 }
 
+#define SHOCKBENCH_ERROR_ATTRIBUTES(D)                                                         \
+  template void add_error_attributes<D>(AttributeList&, const std::string&,                    \
+                                        const ConservationErrors<D>&);                         \
+  template ConservationErrors<D> error_attributes<D>(const AttributeList&, const std::string&, \
+                                                     std::optional<double>, const std::string&);
+SHOCKBENCH_ERROR_ATTRIBUTES(1)
+SHOCKBENCH_ERROR_ATTRIBUTES(2)
+SHOCKBENCH_ERROR_ATTRIBUTES(3)
+#undef SHOCKBENCH_ERROR_ATTRIBUTES
 template void record_run_state<1>(const Simulation<1>&, SnapshotMetadata<1>&);
 template void record_run_state<2>(const Simulation<2>&, SnapshotMetadata<2>&);
 template void record_run_state<3>(const Simulation<3>&, SnapshotMetadata<3>&);

@@ -149,19 +149,18 @@ std::int64_t Communicator::sum(std::int64_t value) const {
 }
 
 double Communicator::min(double value) const {
-  if (size_ == 1) return value;
-  double out = value;
-#if SHOCKBENCH_HAVE_MPI
-  check(MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD), "MPI_Allreduce");
-#endif
-  return out;
+  return extreme(value, false);
+}
+double Communicator::max(double value) const {
+  return extreme(value, true);
 }
 
-double Communicator::max(double value) const {
-  if (size_ == 1) return value;
+double Communicator::extreme(double value, [[maybe_unused]] bool largest) const {
   double out = value;
 #if SHOCKBENCH_HAVE_MPI
-  check(MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD), "MPI_Allreduce");
+  if (size_ > 1)
+    check(MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, largest ? MPI_MAX : MPI_MIN, MPI_COMM_WORLD),
+          "MPI_Allreduce");
 #endif
   return out;
 }

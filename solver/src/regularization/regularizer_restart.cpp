@@ -2,6 +2,7 @@
 #include <stdexcept>
 #include <string>
 
+#include <shockbench/solver/io/restart.hpp>
 #include <shockbench/solver/regularization/regularizer_restart.hpp>
 
 namespace shockbench::solver {
@@ -31,23 +32,6 @@ const std::vector<double>& array(const AttributeGroup& g, const std::string& key
   throw std::runtime_error("restart: /" + g.name + " has no array " + key);
 }
 
-template <int Dim>
-void add_errors(AttributeList& a, const std::string& prefix, const ConservationErrors<Dim>& e) {
-  a.emplace_back(prefix + "Mass", e.mass);
-  for (int k = 0; k < Dim; ++k)
-    a.emplace_back(prefix + "Momentum" + std::to_string(k), e.momentum[k]);
-  a.emplace_back(prefix + "Energy", e.energy);
-}
-
-template <int Dim>
-ConservationErrors<Dim> errors(const AttributeGroup& g, const std::string& prefix) {
-  ConservationErrors<Dim> e;
-  e.mass = number(g, prefix + "Mass");
-  for (int k = 0; k < Dim; ++k) e.momentum[k] = number(g, prefix + "Momentum" + std::to_string(k));
-  e.energy = number(g, prefix + "Energy");
-  return e;
-}
-
 }  // namespace
 
 template <int Dim>
@@ -65,7 +49,7 @@ AttributeGroup regularizer_group(const Regularizer<Dim>& regularizer) {
   a.emplace_back("ByInterval", std::int64_t(m.by_interval));
   a.emplace_back("ByDisplacement", std::int64_t(m.by_displacement));
   a.emplace_back("ByUnityError", std::int64_t(m.by_unity_error));
-  add_errors<Dim>(a, "WorstDrift", m.worst_drift);
+  add_error_attributes<Dim>(a, "WorstDrift", m.worst_drift);
   a.emplace_back("LastParticles", std::int64_t(m.last_particles));
   a.emplace_back("NearestNodeFallbacks", std::int64_t(m.nearest_node_fallbacks));
   a.emplace_back("EmptyNodes", std::int64_t(m.empty_nodes));
@@ -113,7 +97,7 @@ void restore_regularizer(Regularizer<Dim>& regularizer, const AttributeGroup& g)
   m.by_interval = std::size_t(count(g, "ByInterval"));
   m.by_displacement = std::size_t(count(g, "ByDisplacement"));
   m.by_unity_error = std::size_t(count(g, "ByUnityError"));
-  m.worst_drift = errors<Dim>(g, "WorstDrift");
+  m.worst_drift = error_attributes<Dim>(g.attributes, "WorstDrift", std::nullopt, "/" + g.name);
   m.last_particles = std::size_t(count(g, "LastParticles"));
   m.nearest_node_fallbacks = std::size_t(count(g, "NearestNodeFallbacks"));
   m.empty_nodes = std::size_t(count(g, "EmptyNodes"));

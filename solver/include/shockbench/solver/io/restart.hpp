@@ -3,6 +3,9 @@
 // /RunState (beside Step, Time and TimeStep), and comes back out to build a restarted
 // Simulation that repeats the uninterrupted run bit for bit (simulation.hpp explains why).
 
+#include <optional>
+#include <string>
+
 #include <shockbench/solver/io/snapshot.hpp>
 #include <shockbench/solver/stepping/simulation.hpp>
 
@@ -10,12 +13,22 @@ namespace shockbench::solver {
 
 // Sets time, step, dt and run_state of `metadata` from the simulation (keys DtLast,
 // BoundaryImpulse<k>, InitialMass, InitialMomentum<k>, InitialKinetic, InitialThermal; with open
-// boundaries or the corner fix also InflowRowsJoined, InflowRowsMade, NetMass, NetMomentum<k>, NetKinetic,
-// NetThermal, BoundaryWork, which restart_state reads as 0 when absent), and the run's tallies
-// (Worst*, RemapDrift*, Remaps, NeighbourRebuilds, ParticlesJoined, ParticlesRemoved,
+// boundaries or the corner fix also InflowRowsJoined, InflowRowsMade, NetMass, NetMomentum<k>,
+// NetKinetic, NetThermal, BoundaryWork, which restart_state reads as 0 when absent), and the run's
+// tallies (Worst*, RemapDrift*, Remaps, NeighbourRebuilds, ParticlesJoined, ParticlesRemoved,
 // CornerFixEnergy; 0 when absent, as in files of older versions).
 template <int Dim>
 void record_run_state(const Simulation<Dim>& simulation, SnapshotMetadata<Dim>& metadata);
+
+// Conservation errors as the attributes <prefix>Mass, <prefix>Momentum<k>, <prefix>Energy.
+template <int Dim>
+void add_error_attributes(AttributeList& list, const std::string& prefix,
+                          const ConservationErrors<Dim>& errors);
+// Reads them back; a missing one reads as `fallback` if given, else throws std::runtime_error
+// naming it (`where`: the group, for the message).
+template <int Dim>
+ConservationErrors<Dim> error_attributes(const AttributeList& list, const std::string& prefix,
+                                         std::optional<double> fallback, const std::string& where);
 
 template <int Dim>
 struct RestartState {

@@ -47,6 +47,7 @@ class Communicator {
 
  private:
   friend class MpiSession;
+  double extreme(double value, bool largest) const;
   int rank_ = 0;
   int size_ = 1;
   mutable std::size_t bytes_sent_ = 0;
