@@ -12,13 +12,13 @@
 #include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/solver/io/restart.hpp>
 #include <shockbench/solver/io/snapshot.hpp>
-#include <shockbench/solver/io/snapshot_reference.hpp>
 #include <shockbench/solver/io/xdmf.hpp>
 #include <shockbench/solver/regularization/regularizer_restart.hpp>
 #include <shockbench/solver/stepping/conservation_log.hpp>
 #include <shockbench/verification/config/build_info.hpp>
 #include <shockbench/verification/norms/case_norms.hpp>
 #include <shockbench/verification/run/case_run.hpp>
+#include <shockbench/verification/run/judgement.hpp>
 #include <shockbench/verification/run/progress.hpp>
 
 namespace shockbench::verification {
@@ -114,43 +114,6 @@ std::string summary_text(const RunOutcome& o, const CaseSettings& s, std::size_t
   return out;
 }
 
-// The exact solution at the particles, with its jumps, in the last snapshot.
-void write_reference(const SampledExact& sampled, const ExactSolution& exact, double t,
-                     const std::filesystem::path& snapshot) {
-  std::vector<sv::ReferenceColumn> columns = {{"coordinate", sampled.coordinate},
-                                              {"rho", sampled.rho},
-                                              {"u", sampled.u},
-                                              {"p", sampled.p},
-                                              {"e", sampled.e}};
-  sv::JumpTable table;
-  table.state_names = {"rho", "u", "p", "e"};
-  for (const auto& j : exact.jumps(t)) {
-    table.jumps.push_back({j.position,
-                           std::string(reference::to_string(j.kind)),
-                           {j.left.rho, j.left.u, j.left.p, j.left.e},
-                           {j.right.rho, j.right.u, j.right.p, j.right.e}});
-  }
-  sv::write_reference(snapshot, columns, table);
-}
-
-// The exact profile on a fine grid over the particles' coordinates, for plots.
-void write_exact_profile(const SampledExact& sampled, const ExactSolution& exact, double t,
-                         bool radial, const std::filesystem::path& file) {
-  const auto [lo_it, hi_it] =
-      std::minmax_element(sampled.coordinate.begin(), sampled.coordinate.end());
-  const double lo = radial ? 0.0 : *lo_it, hi = *hi_it;
-  std::string csv = radial ? "r,rho,u,p,e\n" : "x,rho,u,p,e\n";
-  for (int i = 0; i < 2000; ++i) {
-    const double c = lo + (i + 0.5) * (hi - lo) / 2000.0;
-    const auto st = exact.at(c, t);
-    char line[160];
-    std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g\n", c, st.rho, st.u, st.p,
-                  st.e);
-    csv += line;
-  }
-  sv::write_file_atomically(file, csv);
-}
-
 // Against the exact solution: the error rows, the problem's metrics, the reference in the last
 // snapshot and exact.csv.
 template <int Dim>
@@ -158,21 +121,17 @@ void judge_exact(const Problem& problem, const ExactSolution& exact, const sv::S
                  const CaseSettings& s, const std::filesystem::path& folder, RunOutcome& outcome,
                  double wall_s) {
   const double t = sim.time();
-  const SampledExact sampled =
-      sample_exact(sim.particles(), sim.n_real(), exact, t, s.metrics.profile);
   ErrorRow base;
   base.case_name = s.case_name;
   base.variant = s.variant;
-  base.dim = Dim;
   base.resolution = s.resolution;
-  base.time = t;
   base.steps = std::size_t(sim.state().step);
   base.wall_s = wall_s;
-  const auto jumps = exact.jump_positions(t);
-  outcome.errors = compute_error_rows(sampled, Dim, jumps, s.metrics, base);
-  outcome.metrics = problem.metrics(sampled, exact, t, s.metrics);
-  write_reference(sampled, exact, t, folder / (snapshot_name(s.snapshots) + ".h5"));
-  write_exact_profile(sampled, exact, t, s.metrics.profile == ProfileCoordinate::r,
+  Judgement j = judge_particles(problem, exact, sim.particles(), sim.n_real(), t, s.metrics, base);
+  outcome.errors = std::move(j.errors);
+  outcome.metrics = std::move(j.metrics);
+  write_reference(j.sampled, exact, t, folder / (snapshot_name(s.snapshots) + ".h5"));
+  write_exact_profile(j.sampled, exact, t, s.metrics.profile == ProfileCoordinate::r,
                       folder / "exact.csv");
 }
 
