@@ -20,6 +20,7 @@ void add_all_commands(CLI::App& app) {
   add_verify_command(app);
   add_run_command(app);
   add_compare_command(app);
+  add_judge_command(app);
   add_perf_command(app);
 }
 

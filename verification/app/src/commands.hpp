@@ -25,5 +25,6 @@ void add_run_command(CLI::App& app);
 void add_perf_command(CLI::App& app);
 void add_verify_command(CLI::App& app);   // suite_command.cpp
 void add_compare_command(CLI::App& app);  // suite_command.cpp
+void add_judge_command(CLI::App& app);
 
 }  // namespace shockbench::app

@@ -313,6 +313,18 @@ std::vector<BadInput> corpus() {
   }
   add("perf nosuch");
   add("nosuch");
+  // judge: files that are not snapshots, and its options.
+  for (const char* v :
+       {"{in}/a_file --case sod", "{in}/nosuch.h5 --case sod", "{in}/a_folder --case sod",
+        "{in}/positions/binary.txt --case sod", "{in}/positions/two.txt --case sod",
+        "{in}/positions/empty.txt --case sod", "{in}/history/corrupt.json --case sod", "--case sod",
+        "{in}/a_file", "{in}/a_file --case nosuch", "{in}/a_file --case sod --format xml",
+        "{in}/a_file --case sod --dim 4", "{in}/a_file --case sod --gates {in}/gates/syntax.yaml",
+        "{in}/a_file --case sod --gates {in}/nosuch.yaml", "{in}/a_file --case sod --resolution -1",
+        "{in}/a_file --case sod --resolution abc", "{in}/a_file --case sod --out {in}/a_file/below",
+        "{in}/a_file --case sod --set Snapshot:time=-1", "{in}/a_file --case sod --bogus"}) {
+    add(std::string("judge ") + v + " --out {out}");
+  }
   return c;
 }
 

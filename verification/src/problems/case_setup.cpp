@@ -176,6 +176,35 @@ PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& re
   return out;
 }
 
+template <int Dim>
+PreparedCase<Dim> prepare_judgement(const CaseLibrary& library, const CaseRequest& request) {
+  PreparedCase<Dim> out;
+  ParameterSet& p = out.parameters;
+  p = library.case_parameters(request.case_name);
+  for (const auto& [name, value] : p.resolved()) {
+    const auto colon = name.find(':');
+    p.allow(name.substr(0, colon), name.substr(colon + 1));
+  }
+  for (const auto& o : request.overrides) p.set_override(o);
+  CaseSettings& s = out.settings;
+  s.case_name = request.case_name;
+  s.variant = request.variant;
+  s.problem = p.choice("Case", "problem", problem_names());
+  s.description = p.text("Case", "description", "");
+  s.dim = Dim;
+  case_dims(p);
+  s.end_time = per_dim_number(p, "Case", "end_time", Dim, Range::positive());
+  s.resolution = request.resolution;
+  s.scheme.gamma = p.number(kIC, "gamma", Range::above(1.0));
+  s.metrics = read_metrics(p);
+  out.problem = find_problem(s.problem);
+  return out;
+}
+
+template PreparedCase<1> prepare_judgement<1>(const CaseLibrary&, const CaseRequest&);
+template PreparedCase<2> prepare_judgement<2>(const CaseLibrary&, const CaseRequest&);
+template PreparedCase<3> prepare_judgement<3>(const CaseLibrary&, const CaseRequest&);
+
 template PreparedCase<1> prepare_case<1>(const CaseLibrary&, const CaseRequest&);
 template PreparedCase<2> prepare_case<2>(const CaseLibrary&, const CaseRequest&);
 template PreparedCase<3> prepare_case<3>(const CaseLibrary&, const CaseRequest&);

@@ -61,6 +61,15 @@ int resolve_dimension(const CaseLibrary& library, const CaseRequest& request);
 template <int Dim>
 PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& request);
 
+// The case as `judge` reads it, for particles that come from a snapshot: the problem, the
+// settings its exact solution and metrics read (request.resolution is the snapshot's label, gamma
+// InitialConditions:gamma) and no initial state, boundaries or scheme. Every key of the case file
+// is allowed (judge reads few of them); the caller reads its own keys and then calls
+// parameters.check_all_used(), which refuses a --set key that is neither in the case file nor
+// read. Throws ParameterError naming file, key and range.
+template <int Dim>
+PreparedCase<Dim> prepare_judgement(const CaseLibrary& library, const CaseRequest& request);
+
 // Resolution ladder of a case in a dimension: "ladder" or "quick".
 std::vector<double> resolution_ladder(const CaseLibrary& library, const std::string& case_name,
                                       int dim, const std::string& kind);
