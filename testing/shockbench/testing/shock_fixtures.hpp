@@ -48,6 +48,37 @@ inline ForeignParticles sod_particles(double t, double delta, int per_unit = 400
   return out;
 }
 
+// Sedov's blast of verification/cases/sedov.yaml in 2D at time t on an n^2 lattice of the unit
+// square [0, 1)^2 with the blast at its centre, as SWIFT's examples place it.
+inline ForeignParticles sedov_box_particles(double t, double delta, int n) {
+  reference::SedovParameters q;
+  q.geometry = reference::Geometry::cylindrical;
+  q.gamma = 1.4;
+  q.energy = 1.0;
+  q.rho0 = 1.0;
+  q.p0 = 1e-5;
+  const reference::SedovSolution exact(q);
+  ForeignParticles out;
+  const Offsets d;
+  const double dx = 1.0 / n;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const double x = (i + 0.5) * dx, y = (j + 0.5) * dx;
+      const double r = std::hypot(x - 0.5, y - 0.5);
+      const auto s = exact.state(r, t);
+      const double vr = s.u + d.v * delta;
+      out.x.push_back({x, y, 0.0});
+      out.v.push_back({vr * (x - 0.5) / r, vr * (y - 0.5) / r, 0.0});
+      out.m.push_back(dx * dx);
+      out.rho.push_back(s.rho + d.rho * delta);
+      out.p.push_back(s.p + d.p * delta);
+      out.u.push_back(s.e + d.u * delta);
+      out.h.push_back(1.2348 * dx);
+    }
+  }
+  return out;
+}
+
 // Sedov's blast of verification/cases/sedov.yaml in 3D at time t on an n^3 lattice of
 // [-0.5, 0.5]^3 (no particle at the origin), in Phantom's form: the density enters through
 // h = hfact (m / rho)^(1/3), stored as a float, and the pressure through u, which is set from the

@@ -147,9 +147,18 @@ JudgedSnapshot judge_one(const CaseLibrary& library, const JudgeRequest& request
       && std::all_of(table.x.begin(), table.x.end(), [](const auto& x) {
            return x[0] >= 0 && (Dim < 2 || x[1] >= 0) && (Dim < 3 || x[2] >= 0);
          })) {
+    std::string centre = "centre";
+    if (!table.box_size.empty()) {
+      centre.clear();
+      for (int k = 0; k < Dim; ++k) {
+        const double length = table.box_size[std::min<std::size_t>(k, table.box_size.size() - 1)];
+        centre += (k ? "," : "") + short_text(0.5 * length);
+      }
+    }
     table.notes.push_back(
         "every coordinate is >= 0: a blast at the centre of the box needs --set "
-        "Snapshot:origin=[centre]");
+        "Snapshot:origin=["
+        + centre + "]");
   }
 
   const sv::ParticleSet<Dim> particles = to_particle_set<Dim>(table);

@@ -102,6 +102,7 @@ ParticleTable read_swift(const std::filesystem::path& file, int dim) {
   optional_field(t.u, "InternalEnergies", "InternalEnergy");
   if (f.has("/PartType0/ParticleIDs")) (void)f.numbers("/PartType0/ParticleIDs", {n});
   t.time = f.attribute_number("/Header", "Time");
+  if (f.has_attribute("/Header", "BoxSize")) t.box_size = f.attribute_numbers("/Header", "BoxSize");
   if (const auto g = f.attribute_number("/HydroScheme", "Adiabatic index")) {
     t.gamma = *g;
     t.gamma_source = "/HydroScheme Adiabatic index";

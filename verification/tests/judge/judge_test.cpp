@@ -177,6 +177,31 @@ TEST(Judge, OriginAndDiaphragmPlaceATubeInZeroToOne) {
   }
 }
 
+TEST(Judge, SnapshotOriginCentresASwiftBlastInAUnitBox) {
+  st::TemporaryFolder dir("judge_box");
+  const auto file = dir.path / "sedov_0005.hdf5";
+  st::SwiftOptions o;
+  o.dim = 2;
+  o.time = 0.1;
+  st::write_swift_layout(file, st::sedov_box_particles(0.1, kDelta, 64), o);
+  const JudgeResult plain = judge_files({file}, "sedov");
+  bool told = false;
+  for (const auto& n : plain.snapshots[0].table.notes)
+    told = told || n.find("needs --set Snapshot:origin=[0.5,0.5]") != std::string::npos;
+  EXPECT_TRUE(told);
+  const JudgeResult centred = judge_files({file}, "sedov", {"Snapshot:origin=[0.5,0.5]"});
+  ASSERT_EQ(centred.snapshots[0].outcome.errors.size(), 12u);
+  // Floats of values up to the post-shock density 6.
+  const double tolerance = 3.0 * 6.0 / (1 << 24);
+  for (const auto& row : centred.snapshots[0].outcome.errors) {
+    if (row.field == "e") continue;  // e grows without bound towards the centre: floats lose it
+    EXPECT_TRUE(
+        st::close_abs(row.L1, offset_of(row.field), tolerance, row.field + " " + row.profile));
+  }
+  EXPECT_NEAR(centred.snapshots[0].outcome.metrics["shock_radius_exact"].get<double>(), 0.318,
+              1e-3);
+}
+
 // Messages name the file and what is wrong.
 void expect_refused(const std::vector<std::filesystem::path>& files, const std::string& name,
                     const std::string& words, std::vector<std::string> overrides = {}) {

@@ -30,6 +30,7 @@ struct ParticleTable {
   // ShockBench's h (support 2h for the cubic spline) is h_scale times the file's h; applied by
   // complete_fields after the derivations that use the file's own h.
   double h_scale = 1.0;
+  std::vector<double> box_size;      // the box's edge lengths where the file says (SWIFT BoxSize)
   std::optional<double> resolution;  // the file's own resolution label (ShockBench snapshots)
   std::string variant;               // the code or scheme that wrote it
   std::size_t steps = 0;             // steps taken, where the file says
