@@ -43,6 +43,7 @@ struct SwiftOptions {
   double unit_length = 1.0, unit_mass = 1.0, unit_time = 1.0;
   std::string leave_out;  // a PartType0 dataset not to write
   bool coordinates_two_columns = false;
+  unsigned long long total_particles = 0;  // NumPart_Total if > N: one file of several
 };
 
 struct PhantomOptions {
@@ -142,7 +143,8 @@ inline void write_swift_layout(const std::filesystem::path& path, const ForeignP
     attribute(header.get(), "Dimension", H5T_NATIVE_INT, &dim, 1);
     const long long this_file[7] = {static_cast<long long>(n), 0, 0, 0, 0, 0, 0};
     attribute(header.get(), "NumPart_ThisFile", H5T_NATIVE_LLONG, this_file, 7);
-    const unsigned total[7] = {static_cast<unsigned>(n), 0, 0, 0, 0, 0, 0};
+    const unsigned total[7] = {
+        static_cast<unsigned>(o.total_particles > n ? o.total_particles : n), 0, 0, 0, 0, 0, 0};
     const unsigned high[7] = {0, 0, 0, 0, 0, 0, 0};
     attribute(header.get(), "NumPart_Total", H5T_NATIVE_UINT, total, 7);
     attribute(header.get(), "NumPart_Total_HighWord", H5T_NATIVE_UINT, high, 7);

@@ -84,6 +84,20 @@ ParticleTable read_swift(const std::filesystem::path& file, int dim) {
     throw ParameterError(file.string() + ": dataset /PartType0/Coordinates has shape "
                          + h5::shape_text(coords) + ", expected N x 3");
   const hsize_t n = coords[0];
+  // A snapshot written over several files holds part of the gas in each: judged alone, a part
+  // would pass for the whole.
+  if (f.has_attribute("/Header", "NumPart_ThisFile")
+      && f.has_attribute("/Header", "NumPart_Total")) {
+    const double here = f.attribute_numbers("/Header", "NumPart_ThisFile").front();
+    double total = f.attribute_numbers("/Header", "NumPart_Total").front();
+    if (f.has_attribute("/Header", "NumPart_Total_HighWord"))
+      total += 4294967296.0 * f.attribute_numbers("/Header", "NumPart_Total_HighWord").front();
+    if (here < total)
+      throw ParameterError(file.string() + ": holds " + short_text(here) + " of the "
+                           + short_text(total)
+                           + " gas particles of a snapshot split over files (/Header "
+                             "NumPart_ThisFile < NumPart_Total); judge reads whole snapshots");
+  }
   t.x = triples(f.numbers("/PartType0/Coordinates", {n, 3}));
   t.v = triples(f.numbers("/PartType0/Velocities", {n, 3}));
   t.m = f.numbers("/PartType0/Masses", {n});

@@ -229,6 +229,9 @@ TEST(Judge, BadFilesAreRefusedNamingTheFileAndTheProblem) {
   o = {};
   o.coordinates_two_columns = true;
   expect_refused({swift("two_columns.hdf5", o, p)}, "sod", "has shape 45 x 2, expected N x 3");
+  o = {};
+  o.total_particles = 180;
+  expect_refused({swift("part.hdf5", o, p)}, "sod", "holds 45 of the 180 gas particles");
   st::ForeignParticles nan = p;
   nan.rho[7] = std::nan("");
   expect_refused({swift("nan.hdf5", {}, nan)}, "sod", "the density of particle 7 is nan");
