@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -108,6 +109,49 @@ INSTANTIATE_TEST_SUITE_P(
         DecomposedCase{"noh_2d", "noh --dim 2 --resolution 20", "noh-2d-standard-n20"},
         DecomposedCase{"sedov_3d", "sedov --dim 3 --resolution 10", "sedov-3d-standard-n10"}),
     [](const auto& info) { return info.param.name; });
+
+// A run written on 2 ranks, cut back to an early snapshot and restarted on 4, ends as the serial
+// uninterrupted run does (to the tolerance of a decomposed run).
+TEST(DecomposedRestart, ASnapshotOfTwoRanksRestartsOnFourAsTheSerialRunEnds) {
+  const fs::path root =
+      fs::temp_directory_path() / ("shockbench_mpi_rs_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  const std::string args =
+      "run sod --dim 2 --resolution 40 --set Case:snapshots=6 --threads 1 --quiet --out ";
+  ASSERT_EQ(run_shockbench(args + (root / "serial").string()).status, 0);
+  auto mpi = [&](int ranks, const std::string& extra) {
+    const std::string command = std::string(SHOCKBENCH_MPIEXEC)
+                                + " --allow-run-as-root --oversubscribe -n " + std::to_string(ranks)
+                                + " " + SHOCKBENCH_EXE + " " + args + (root / "mpi").string()
+                                + extra + " > /dev/null 2>" + (root / "err").string();
+    return std::system(command.c_str());
+  };
+  ASSERT_EQ(mpi(2, ""), 0) << read_whole(root / "err");
+  const fs::path folder = root / "mpi" / "sod-2d-standard-n40";
+  for (int k = 3; k <= 6; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "snapshot_%04d", k);
+    fs::remove(folder / (std::string(name) + ".h5"));
+    fs::remove(folder / (std::string(name) + ".xmf"));
+  }
+  fs::remove(folder / "run.json");
+  ASSERT_EQ(mpi(4, " --restart"), 0) << read_whole(root / "err");
+  const RunFiles s = read_run(root / "serial" / "sod-2d-standard-n40");
+  const RunFiles p = read_run(folder);
+  EXPECT_EQ(p.run["restarted_from"]["snapshot"], "snapshot_0002.h5");
+  EXPECT_EQ(p.run["ranks"], 4);
+  EXPECT_EQ(p.run["steps"], s.run["steps"]);
+  for (const char* key : {"mass", "kinetic", "thermal", "total"})
+    EXPECT_TRUE(
+        close(p.run["conservation"]["final"][key], s.run["conservation"]["final"][key], 1e-12))
+        << key;
+  ASSERT_EQ(p.errors.size(), s.errors.size());
+  for (std::size_t r = 0; r < s.errors.size(); ++r)
+    for (const char* norm : {"L1", "L2", "Linf"})
+      EXPECT_TRUE(close(p.errors[r][norm], s.errors[r][norm], 1e-12))
+          << s.errors[r]["field"] << " " << norm;
+  fs::remove_all(root);
+}
 
 // What is not decomposed yet is refused on several ranks with one line, exit 2.
 TEST(DecomposedRunInput, OpenFlowsAndRegularizedSphAreRefusedOnSeveralRanks) {
