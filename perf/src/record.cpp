@@ -191,7 +191,7 @@ PerfRecord read_perf_record(const std::filesystem::path& file) {
   json j;
   try {
     j = json::parse(s);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number beyond double's range
     throw PerfRecordError(std::string("not valid JSON (") + e.what() + ")");
   }
   PerfRecord r = perf_record_from_json(j);

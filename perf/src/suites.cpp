@@ -116,7 +116,7 @@ SuiteRun run_suite(const BenchmarkSuite& suite, const BenchmarkRunOptions& optio
     text << in.rdbuf();
     try {
       run.google_benchmark = nlohmann::json::parse(text.str());
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
       run.error = "its JSON output does not parse: " + std::string(e.what());
     }
   } else {

@@ -111,6 +111,7 @@ const fs::path& inputs() {
     write(d / "history" / "empty.json", "");
     write(d / "history" / "array.json", "[1, 2]");
     write(d / "history" / "other.json", "{\"name\": \"not a record\"}");
+    write(d / "history" / "overflow.json", "{\"context\": {\"load\": 21.0e6363}}");
     write(d / "a_file", "a regular file\n");
     fs::create_directories(d / "a_folder");
     fs::create_directories(d / "empty_history");
@@ -306,6 +307,7 @@ std::vector<BadInput> corpus() {
        {"--threshold 1", "--threshold -0.1", "--threshold nan", "--alpha 0", "--alpha 1",
         "--metric wall", "--format xml", "--history {in}/nosuch", "--history {in}/empty_history",
         "{in}/history/corrupt.json {in}/history/empty.json",
+        "{in}/history/overflow.json {in}/history/overflow.json",
         "{in}/history/array.json {in}/history/other.json", "{in}/nosuch.json -1",
         "{in}/a_folder -1", "99 -1"}) {
     add(std::string("perf compare ") + v);
