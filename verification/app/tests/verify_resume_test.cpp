@@ -254,7 +254,8 @@ class VerifyResume : public ::testing::Test {
   // Polls until at least one run has finished and the next one's process has started; returns
   // the processes of the runs in progress then (none if the suite ended or a minute went by).
   static std::vector<pid_t> wait_for_the_second_run(const fs::path& out, Suite& suite) {
-    const auto deadline = Clock::now() + std::chrono::seconds(60);
+    // Generous: under the sanitizers of the debug preset the first run takes minutes.
+    const auto deadline = Clock::now() + std::chrono::seconds(900);
     while (Clock::now() < deadline && !suite.ended()) {
       if (!finished(out).empty()) {
         const auto running = suite.runs();
