@@ -48,16 +48,21 @@ inline ForeignParticles sod_particles(double t, double delta, int per_unit = 400
   return out;
 }
 
-// Sedov's blast of verification/cases/sedov.yaml in 2D at time t on an n^2 lattice of the unit
-// square [0, 1)^2 with the blast at its centre, as SWIFT's examples place it.
-inline ForeignParticles sedov_box_particles(double t, double delta, int n) {
+// The blast of verification/cases/sedov.yaml (gamma 1.4, E = 1, rho0 = 1, p0 = 1e-5).
+inline reference::SedovParameters sedov_case_parameters(reference::Geometry geometry) {
   reference::SedovParameters q;
-  q.geometry = reference::Geometry::cylindrical;
+  q.geometry = geometry;
   q.gamma = 1.4;
   q.energy = 1.0;
   q.rho0 = 1.0;
   q.p0 = 1e-5;
-  const reference::SedovSolution exact(q);
+  return q;
+}
+
+// Sedov's blast of verification/cases/sedov.yaml in 2D at time t on an n^2 lattice of the unit
+// square [0, 1)^2 with the blast at its centre, as SWIFT's examples place it.
+inline ForeignParticles sedov_box_particles(double t, double delta, int n) {
+  const reference::SedovSolution exact(sedov_case_parameters(reference::Geometry::cylindrical));
   ForeignParticles out;
   const Offsets d;
   const double dx = 1.0 / n;
@@ -85,12 +90,7 @@ inline ForeignParticles sedov_box_particles(double t, double delta, int n) {
 // density Phantom's reader recovers, rho = m (hfact / h)^3, so that p = (gamma - 1) rho u is the
 // exact pressure plus 2 delta.
 inline ForeignParticles sedov_phantom_particles(double t, double delta, int n, double hfact) {
-  reference::SedovParameters q;
-  q.geometry = reference::Geometry::spherical;
-  q.gamma = 1.4;
-  q.energy = 1.0;
-  q.rho0 = 1.0;
-  q.p0 = 1e-5;
+  const reference::SedovParameters q = sedov_case_parameters(reference::Geometry::spherical);
   const reference::SedovSolution exact(q);
   ForeignParticles out;
   const Offsets d;
