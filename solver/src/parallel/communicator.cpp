@@ -1,6 +1,8 @@
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <stdexcept>
+#include <thread>
 
 #include <shockbench/solver/parallel/communicator.hpp>
 
@@ -33,6 +35,12 @@ const Communicator& Communicator::world() {
 
 bool built_with_mpi() {
   return SHOCKBENCH_HAVE_MPI != 0;
+}
+
+bool MpiSession::launcher_variable(const std::string& name) {
+  for (const char* prefix : {"OMPI_", "PMIX_", "PMI_", "HYDRA_"})
+    if (name.rfind(prefix, 0) == 0) return true;
+  return name == "SLURM_NTASKS" || name == "SLURM_PROCID";
 }
 
 bool MpiSession::launched() {
@@ -165,6 +173,16 @@ double Communicator::extreme(double value, [[maybe_unused]] bool largest) const 
   return out;
 }
 
+void Communicator::max(std::span<double> values) const {
+  if (size_ == 1 || values.empty()) return;
+#if SHOCKBENCH_HAVE_MPI
+  // The largest value is exact: the reduction's order cannot change it.
+  check(MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE,
+                      MPI_MAX, MPI_COMM_WORLD),
+        "MPI_Allreduce");
+#endif
+}
+
 bool Communicator::any(bool value) const {
   if (size_ == 1) return value;
   int in = value ? 1 : 0, out = in;
@@ -174,24 +192,26 @@ bool Communicator::any(bool value) const {
   return out != 0;
 }
 
-std::vector<std::vector<double>> Communicator::all_to_all(
-    const std::vector<std::vector<double>>& send) const {
-  if (static_cast<int>(send.size()) != size_)
-    throw std::invalid_argument("all_to_all: one send buffer per rank is needed");
-  std::vector<std::vector<double>> out(size_);
+void Communicator::all_to_all(std::span<const double> send, std::span<const int> send_counts,
+                              std::vector<double>& recv, std::vector<int>& recv_counts) const {
+  if (static_cast<int>(send_counts.size()) != size_)
+    throw std::invalid_argument("all_to_all: one send count per rank is needed");
+  recv_counts.assign(size_, 0);
   if (size_ == 1) {
-    out[0] = send[0];
-    return out;
+    recv.assign(send.begin(), send.end());
+    recv_counts[0] = send_counts[0];
+    return;
   }
 #if SHOCKBENCH_HAVE_MPI
-  std::vector<int> send_counts(size_), recv_counts(size_), send_offsets(size_), recv_offsets(size_);
+  std::vector<int> send_offsets(size_), recv_offsets(size_);
   int send_total = 0;
   for (int r = 0; r < size_; ++r) {
-    send_counts[r] = static_cast<int>(send[r].size());
     send_offsets[r] = send_total;
     send_total += send_counts[r];
-    if (r != rank_) bytes_sent_ += send[r].size() * sizeof(double);
+    if (r != rank_) bytes_sent_ += std::size_t(send_counts[r]) * sizeof(double);
   }
+  if (static_cast<std::size_t>(send_total) != send.size())
+    throw std::invalid_argument("all_to_all: the send counts do not add up to the buffer");
   check(
       MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, MPI_COMM_WORLD),
       "MPI_Alltoall");
@@ -200,19 +220,11 @@ std::vector<std::vector<double>> Communicator::all_to_all(
     recv_offsets[r] = recv_total;
     recv_total += recv_counts[r];
   }
-  std::vector<double> flat_send(static_cast<std::size_t>(send_total));
-  for (int r = 0; r < size_; ++r)
-    std::copy(send[r].begin(), send[r].end(), flat_send.begin() + send_offsets[r]);
-  std::vector<double> flat_recv(static_cast<std::size_t>(recv_total));
-  check(MPI_Alltoallv(flat_send.data(), send_counts.data(), send_offsets.data(), MPI_DOUBLE,
-                      flat_recv.data(), recv_counts.data(), recv_offsets.data(), MPI_DOUBLE,
-                      MPI_COMM_WORLD),
+  recv.resize(static_cast<std::size_t>(recv_total));
+  check(MPI_Alltoallv(send.data(), send_counts.data(), send_offsets.data(), MPI_DOUBLE, recv.data(),
+                      recv_counts.data(), recv_offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD),
         "MPI_Alltoallv");
-  for (int r = 0; r < size_; ++r)
-    out[r].assign(flat_recv.begin() + recv_offsets[r],
-                  flat_recv.begin() + recv_offsets[r] + recv_counts[r]);
 #endif
-  return out;
 }
 
 std::string Communicator::broadcast(const std::string& text, [[maybe_unused]] int root) const {
@@ -232,6 +244,32 @@ void Communicator::barrier() const {
 #if SHOCKBENCH_HAVE_MPI
   if (size_ > 1) MPI_Barrier(MPI_COMM_WORLD);
 #endif
+}
+
+void Communicator::wait_for_all() const {
+#if SHOCKBENCH_HAVE_MPI
+  if (size_ == 1) return;
+  MPI_Request request;
+  check(MPI_Ibarrier(MPI_COMM_WORLD, &request), "MPI_Ibarrier");
+  for (int done = 0;;) {
+    check(MPI_Test(&request, &done, MPI_STATUS_IGNORE), "MPI_Test");
+    if (done) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+#endif
+}
+
+int Communicator::ranks_on_node() const {
+  int n = 1;
+#if SHOCKBENCH_HAVE_MPI
+  if (size_ == 1) return 1;
+  MPI_Comm node;
+  check(MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &node),
+        "MPI_Comm_split_type");
+  MPI_Comm_size(node, &n);
+  MPI_Comm_free(&node);
+#endif
+  return n;
 }
 
 }  // namespace shockbench::solver

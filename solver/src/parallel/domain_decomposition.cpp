@@ -1,15 +1,17 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <utility>
 
 #include <shockbench/solver/parallel/domain_decomposition.hpp>
 
 namespace shockbench::solver {
 namespace {
 
-// Bits of the Morton key per axis: the key fills 63 bits in every dimension.
+// Bits of the Morton key per axis: 63, 31 or 21, the key's top bits in every dimension.
 template <int Dim>
 constexpr int bits_per_axis() {
   return Dim == 1 ? 63 : (Dim == 2 ? 31 : 21);
@@ -27,32 +29,94 @@ double axis_distance(double x, double lo, double hi, bool periodic, double lengt
   return d;
 }
 
+// Values per particle on the wire for each field set.
+template <int Dim>
+std::size_t halo_width(HaloFields f) {
+  switch (f) {
+    case HaloFields::all:
+      return packed_width<Dim>();
+    case HaloFields::moved:
+      return 2 * Dim + 4;
+    case HaloFields::evaluated:
+      return 8;
+  }
+  return 0;
+}
+
+template <int Dim>
+void pack_fields(const ParticleSet<Dim>& p, std::size_t i, HaloFields f, double* out) {
+  std::size_t c = 0;
+  switch (f) {
+    case HaloFields::all:
+      for (int k = 0; k < Dim; ++k) out[c++] = p.x[i][k];
+      for (int k = 0; k < Dim; ++k) out[c++] = p.v[i][k];
+      for (int k = 0; k < Dim; ++k) out[c++] = p.a[i][k];
+      for (const double s :
+           {p.m[i], p.rho[i], p.u[i], p.dudt[i], p.p[i], p.cs[i], p.h[i], p.omega[i], p.alpha[i],
+            p.dalpha_dt[i], p.div_v[i], p.curl_v[i], p.ddiv_v_dt[i]})
+        out[c++] = s;
+      out[c++] = static_cast<double>(p.id[i]);  // ids are below 2^53: exact
+      out[c++] = static_cast<double>(p.level[i]);
+      return;
+    case HaloFields::moved:
+      for (int k = 0; k < Dim; ++k) out[c++] = p.x[i][k];
+      for (int k = 0; k < Dim; ++k) out[c++] = p.v[i][k];
+      out[c++] = p.u[i];
+      out[c++] = p.h[i];
+      out[c++] = p.alpha[i];
+      out[c++] = static_cast<double>(p.level[i]);
+      return;
+    case HaloFields::evaluated:
+      for (const double s :
+           {p.rho[i], p.p[i], p.cs[i], p.h[i], p.omega[i], p.alpha[i], p.div_v[i], p.curl_v[i]})
+        out[c++] = s;
+      return;
+  }
+}
+
+template <int Dim>
+void unpack_fields(const double* in, HaloFields f, ParticleSet<Dim>& p, std::size_t i) {
+  std::size_t c = 0;
+  switch (f) {
+    case HaloFields::all:
+      for (int k = 0; k < Dim; ++k) p.x[i][k] = in[c++];
+      for (int k = 0; k < Dim; ++k) p.v[i][k] = in[c++];
+      for (int k = 0; k < Dim; ++k) p.a[i][k] = in[c++];
+      for (double* s :
+           {&p.m[i], &p.rho[i], &p.u[i], &p.dudt[i], &p.p[i], &p.cs[i], &p.h[i], &p.omega[i],
+            &p.alpha[i], &p.dalpha_dt[i], &p.div_v[i], &p.curl_v[i], &p.ddiv_v_dt[i]})
+        *s = in[c++];
+      p.id[i] = static_cast<std::int64_t>(in[c++]);
+      p.level[i] = static_cast<std::uint8_t>(in[c++]);
+      return;
+    case HaloFields::moved:
+      for (int k = 0; k < Dim; ++k) p.x[i][k] = in[c++];
+      for (int k = 0; k < Dim; ++k) p.v[i][k] = in[c++];
+      p.u[i] = in[c++];
+      p.h[i] = in[c++];
+      p.alpha[i] = in[c++];
+      p.level[i] = static_cast<std::uint8_t>(in[c++]);
+      return;
+    case HaloFields::evaluated:
+      for (double* s : {&p.rho[i], &p.p[i], &p.cs[i], &p.h[i], &p.omega[i], &p.alpha[i],
+                        &p.div_v[i], &p.curl_v[i]})
+        *s = in[c++];
+      return;
+  }
+}
+
 }  // namespace
 
 template <int Dim>
 void pack_particle(const ParticleSet<Dim>& p, std::size_t i, std::vector<double>& out) {
-  for (int k = 0; k < Dim; ++k) out.push_back(p.x[i][k]);
-  for (int k = 0; k < Dim; ++k) out.push_back(p.v[i][k]);
-  for (int k = 0; k < Dim; ++k) out.push_back(p.a[i][k]);
-  for (const double s : {p.m[i], p.rho[i], p.u[i], p.dudt[i], p.p[i], p.cs[i], p.h[i], p.omega[i],
-                         p.alpha[i], p.dalpha_dt[i], p.div_v[i], p.curl_v[i], p.ddiv_v_dt[i]})
-    out.push_back(s);
-  out.push_back(static_cast<double>(p.id[i]));  // ids are below 2^53: exact
-  out.push_back(static_cast<double>(p.level[i]));
+  const std::size_t at = out.size();
+  out.resize(at + packed_width<Dim>());
+  pack_fields(p, i, HaloFields::all, out.data() + at);
 }
 
 template <int Dim>
 void unpack_particle(std::span<const double> in, ParticleSet<Dim>& p, std::size_t i) {
-  std::size_t c = 0;
-  for (int k = 0; k < Dim; ++k) p.x[i][k] = in[c++];
-  for (int k = 0; k < Dim; ++k) p.v[i][k] = in[c++];
-  for (int k = 0; k < Dim; ++k) p.a[i][k] = in[c++];
-  for (double* s :
-       {&p.m[i], &p.rho[i], &p.u[i], &p.dudt[i], &p.p[i], &p.cs[i], &p.h[i], &p.omega[i],
-        &p.alpha[i], &p.dalpha_dt[i], &p.div_v[i], &p.curl_v[i], &p.ddiv_v_dt[i]})
-    *s = in[c++];
-  p.id[i] = static_cast<std::int64_t>(in[c++]);
-  p.level[i] = static_cast<std::uint8_t>(in[c++]);
+  unpack_fields(in.data(), HaloFields::all, p, i);
 }
 
 template <int Dim>
@@ -78,7 +142,8 @@ std::uint64_t DomainDecomposition<Dim>::key(const Vec<Dim>& x) const {
   }
   for (int b = bits - 1; b >= 0; --b)
     for (int k = 0; k < Dim; ++k) key = (key << 1) | ((c[k] >> b) & 1u);
-  return key;
+  // In 2D the bits fill 62 of the 63: the shift keeps the histogram's bins square cells.
+  return key << (63 - bits * Dim);
 }
 
 template <int Dim>
@@ -118,6 +183,7 @@ void DomainDecomposition<Dim>::keep_own_share(ParticleSet<Dim>& p) {
   p.permute(mine);
   stats_.owned = p.size();
   send_.clear();
+  send_particles_.assign(comm_.size(), 0);
   halo_ = 0;
 }
 
@@ -125,6 +191,7 @@ template <int Dim>
 void DomainDecomposition<Dim>::migrate(ParticleSet<Dim>& p, std::size_t& n_owned,
                                        CarriedColumns<Dim> carried) {
   const int ranks = comm_.size();
+  const int me = comm_.rank();
   // The counts each rank would own under the current cuts decide whether to cut again.
   std::vector<double> destined(ranks, 0.0);
   for (std::size_t i = 0; i < n_owned; ++i) destined[owner(p.x[i])] += 1.0;
@@ -136,7 +203,8 @@ void DomainDecomposition<Dim>::migrate(ParticleSet<Dim>& p, std::size_t& n_owned
 
   // A column travels when it is live (one value per owned particle) on every rank, so that all
   // ranks agree on the width of a particle on the wire.
-  std::size_t width = packed_width<Dim>();
+  const std::size_t fields = packed_width<Dim>();
+  std::size_t width = fields;
   std::vector<bool> vector_live, scalar_live;
   for (auto* column : carried.vectors) {
     vector_live.push_back(comm_.all(column->size() == n_owned));
@@ -146,41 +214,71 @@ void DomainDecomposition<Dim>::migrate(ParticleSet<Dim>& p, std::size_t& n_owned
     scalar_live.push_back(comm_.all(column->size() == n_owned));
     if (scalar_live.back()) width += 1;
   }
-  std::vector<std::vector<double>> send(ranks);
+  // Only the leavers are packed: a particle that stays keeps its place, and the places the
+  // leavers held are closed up after the exchange.
+  std::vector<int> destination(n_owned);
+  send_counts_.assign(ranks, 0);
+  std::vector<std::size_t> kept;
+  kept.reserve(n_owned);
   for (std::size_t i = 0; i < n_owned; ++i) {
-    const int r = owner(p.x[i]);
-    pack_particle(p, i, send[r]);
+    destination[i] = owner(p.x[i]);
+    if (destination[i] == me) {
+      kept.push_back(i);
+    } else {
+      send_counts_[destination[i]] += static_cast<int>(width);
+    }
+  }
+  std::vector<std::size_t> at(ranks, 0);
+  for (int r = 1; r < ranks; ++r) at[r] = at[r - 1] + std::size_t(send_counts_[r - 1]);
+  send_buffer_.resize(at[ranks - 1] + std::size_t(send_counts_[ranks - 1]));
+  for (std::size_t i = 0; i < n_owned; ++i) {
+    const int r = destination[i];
+    if (r == me) continue;
+    double* out = send_buffer_.data() + at[r];
+    pack_fields(p, i, HaloFields::all, out);
+    std::size_t col = fields;
     for (std::size_t c = 0; c < carried.vectors.size(); ++c)
       if (vector_live[c])
-        for (int k = 0; k < Dim; ++k) send[r].push_back((*carried.vectors[c])[i][k]);
+        for (int k = 0; k < Dim; ++k) out[col++] = (*carried.vectors[c])[i][k];
     for (std::size_t c = 0; c < carried.scalars.size(); ++c)
-      if (scalar_live[c]) send[r].push_back((*carried.scalars[c])[i]);
-    if (r != comm_.rank()) ++stats_.migrations;
+      if (scalar_live[c]) out[col++] = (*carried.scalars[c])[i];
+    at[r] += width;
+    ++stats_.migrations;
   }
-  const auto received = comm_.all_to_all(send);
-  std::size_t n = 0;
-  for (const auto& part : received) n += part.size() / width;
+  comm_.all_to_all(send_buffer_, send_counts_, recv_buffer_, recv_counts_);
+
+  if (kept.size() != n_owned) {
+    // kept is increasing, so moving each kept particle down in order overwrites only leavers.
+    auto close_up = [&](auto& column) {
+      for (std::size_t k = 0; k < kept.size(); ++k) column[k] = column[kept[k]];
+    };
+    p.for_each_field(close_up);
+    for (std::size_t c = 0; c < carried.vectors.size(); ++c)
+      if (vector_live[c]) close_up(*carried.vectors[c]);
+    for (std::size_t c = 0; c < carried.scalars.size(); ++c)
+      if (scalar_live[c]) close_up(*carried.scalars[c]);
+  }
+  const std::size_t n = kept.size() + recv_buffer_.size() / width;
   p.resize(n);
   for (std::size_t c = 0; c < carried.vectors.size(); ++c)
     if (vector_live[c]) carried.vectors[c]->resize(n);
   for (std::size_t c = 0; c < carried.scalars.size(); ++c)
     if (scalar_live[c]) carried.scalars[c]->resize(n);
-  std::size_t i = 0;
-  for (const auto& part : received) {
-    for (std::size_t at = 0; at + width <= part.size(); at += width, ++i) {
-      const std::span<const double> row(part.data() + at, width);
-      unpack_particle(row, p, i);
-      std::size_t col = packed_width<Dim>();
-      for (std::size_t c = 0; c < carried.vectors.size(); ++c) {
-        if (!vector_live[c]) continue;
-        for (int k = 0; k < Dim; ++k) (*carried.vectors[c])[i][k] = row[col++];
-      }
-      for (std::size_t c = 0; c < carried.scalars.size(); ++c)
-        if (scalar_live[c]) (*carried.scalars[c])[i] = row[col++];
+  std::size_t i = kept.size();
+  for (std::size_t from = 0; from + width <= recv_buffer_.size(); from += width, ++i) {
+    const double* row = recv_buffer_.data() + from;
+    unpack_fields(row, HaloFields::all, p, i);
+    std::size_t col = fields;
+    for (std::size_t c = 0; c < carried.vectors.size(); ++c) {
+      if (!vector_live[c]) continue;
+      for (int k = 0; k < Dim; ++k) (*carried.vectors[c])[i][k] = row[col++];
     }
+    for (std::size_t c = 0; c < carried.scalars.size(); ++c)
+      if (scalar_live[c]) (*carried.scalars[c])[i] = row[col++];
   }
   n_owned = n;
   send_.clear();
+  send_particles_.assign(ranks, 0);
   halo_ = 0;
   const double owned = static_cast<double>(n);
   const double largest = comm_.max(owned);
@@ -193,61 +291,170 @@ template <int Dim>
 void DomainDecomposition<Dim>::make_halo(ParticleSet<Dim>& p, std::size_t n_owned,
                                          double reach_factor) {
   const int ranks = comm_.size();
-  // Each rank's bounding box and largest h: count, lo (Dim), hi (Dim), h_max.
-  std::vector<double> mine(2 * Dim + 2, 0.0);
-  mine[0] = static_cast<double>(n_owned);
-  for (int k = 0; k < Dim; ++k) {
-    mine[1 + k] = std::numeric_limits<double>::infinity();
-    mine[1 + Dim + k] = -std::numeric_limits<double>::infinity();
-  }
+  const int me = comm_.rank();
+  constexpr int axis_bits = histogram_bits / Dim;
+  constexpr int per_axis = 1 << axis_bits;
+  constexpr std::size_t cells = std::size_t(1) << histogram_bits;
+  constexpr int shift = 63 - histogram_bits;
+
+  // This rank's particles by cell, and each cell's largest h here. A particle need not be in a
+  // cell of its owner's key range: between rebuilds (a density retry) it may have moved on.
+  std::vector<double> local_h(cells, 0.0);
+  std::vector<std::size_t> first(cells + 1, 0), by_cell(n_owned);
+  std::vector<std::uint32_t> cell_of(n_owned);
   for (std::size_t i = 0; i < n_owned; ++i) {
-    for (int k = 0; k < Dim; ++k) {
-      mine[1 + k] = std::min(mine[1 + k], p.x[i][k]);
-      mine[1 + Dim + k] = std::max(mine[1 + Dim + k], p.x[i][k]);
-    }
-    mine[1 + 2 * Dim] = std::max(mine[1 + 2 * Dim], p.h[i]);
+    cell_of[i] = static_cast<std::uint32_t>(key(p.x[i]) >> shift);
+    local_h[cell_of[i]] = std::max(local_h[cell_of[i]], p.h[i]);
+    ++first[cell_of[i] + 1];
   }
-  const auto boxes = comm_.all_gather(mine);
-  send_.assign(ranks, {});
-  for (int r = 0; r < ranks; ++r) {
-    if (r == comm_.rank() || boxes[r][0] == 0.0) continue;
-    const double h_r = boxes[r][1 + 2 * Dim];
-    for (std::size_t i = 0; i < n_owned; ++i) {
-      double d2 = 0.0;
-      for (int k = 0; k < Dim; ++k) {
-        const double d = axis_distance(p.x[i][k], boxes[r][1 + k], boxes[r][1 + Dim + k],
-                                       box_.periodic[k], box_.hi[k] - box_.lo[k]);
-        d2 += d * d;
-      }
-      const double reach = reach_factor * std::max(p.h[i], h_r);
-      if (d2 < reach * reach) send_[r].push_back(i);
+  for (std::size_t c = 0; c < cells; ++c) first[c + 1] += first[c];
+  {
+    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    for (std::size_t i = 0; i < n_owned; ++i) by_cell[fill[cell_of[i]]++] = i;
+  }
+  // Every rank's occupied cells with their largest h: the other ranks' ones by cell.
+  std::vector<double> occupied;
+  for (std::size_t c = 0; c < cells; ++c)
+    if (first[c + 1] > first[c]) occupied.insert(occupied.end(), {double(c), local_h[c]});
+  const auto everyone = comm_.all_gather(occupied);
+  struct Remote {
+    int rank;
+    double h;
+  };
+  std::vector<std::size_t> remote_first(cells + 1, 0);
+  double h_top = 0.0;
+  for (int r = 0; r < ranks; ++r)
+    for (std::size_t e = 0; e + 1 < everyone[r].size(); e += 2) {
+      h_top = std::max(h_top, everyone[r][e + 1]);
+      if (r != me) ++remote_first[std::size_t(everyone[r][e]) + 1];
     }
+  for (std::size_t c = 0; c < cells; ++c) remote_first[c + 1] += remote_first[c];
+  std::vector<Remote> remote(remote_first[cells]);
+  {
+    std::vector<std::size_t> fill(remote_first.begin(), remote_first.end() - 1);
+    for (int r = 0; r < ranks; ++r) {
+      if (r == me) continue;
+      for (std::size_t e = 0; e + 1 < everyone[r].size(); e += 2)
+        remote[fill[std::size_t(everyone[r][e])]++] = {r, everyone[r][e + 1]};
+    }
+  }
+  Vec<Dim> width;
+  for (int k = 0; k < Dim; ++k) width[k] = (box_.hi[k] - box_.lo[k]) / per_axis;
+  // Cell bounds are widened by a hair, so that a particle the key's rounding put in the next
+  // cell is still inside its cell's box for the distance test.
+  const double hair = 1e-9;
+
+  struct Candidate {
+    int rank;
+    double h;
+    Vec<Dim> lo, hi;
+  };
+  std::vector<Candidate> candidates;
+  std::array<std::vector<std::pair<int, double>>, 3> along;  // per axis: cell index, gap
+  std::vector<std::vector<std::size_t>> lists(ranks);
+  std::vector<std::size_t> marked(ranks, std::numeric_limits<std::size_t>::max());
+
+  for (std::size_t c = 0; c < cells; ++c) {
+    if (first[c + 1] == first[c]) continue;
+    std::array<int, 3> cc{0, 0, 0};
+    for (int l = 0; l < axis_bits; ++l)
+      for (int k = 0; k < Dim; ++k) cc[k] |= int((c >> (l * Dim + Dim - 1 - k)) & 1u) << l;
+    // The cells whose boxes are within reach_factor * (the largest h anywhere) of this one.
+    for (int k = 0; k < 3; ++k) {
+      along[k].clear();
+      if (k >= Dim) {
+        along[k].push_back({0, 0.0});
+        continue;
+      }
+      const int reach_cells = static_cast<int>(std::ceil(reach_factor * h_top / width[k]));
+      if (box_.periodic[k] && 2 * reach_cells + 1 >= per_axis) {
+        for (int j = 0; j < per_axis; ++j) {
+          const int d = std::min(std::abs(j - cc[k]), per_axis - std::abs(j - cc[k]));
+          along[k].push_back({j, std::max(0, d - 1) * width[k]});
+        }
+        continue;
+      }
+      for (int off = -reach_cells; off <= reach_cells; ++off) {
+        int j = cc[k] + off;
+        if (box_.periodic[k]) {
+          j = (j % per_axis + per_axis) % per_axis;
+        } else if (j < 0 || j >= per_axis) {
+          continue;
+        }
+        along[k].push_back({j, std::max(0, std::abs(off) - 1) * width[k]});
+      }
+    }
+    candidates.clear();
+    for (const auto& [j0, g0] : along[0])
+      for (const auto& [j1, g1] : along[1])
+        for (const auto& [j2, g2] : along[2]) {
+          const std::array<int, 3> other{j0, j1, j2};
+          std::size_t b = 0;
+          for (int l = axis_bits - 1; l >= 0; --l)
+            for (int k = 0; k < Dim; ++k) b = (b << 1) | std::size_t((other[k] >> l) & 1);
+          for (std::size_t e = remote_first[b]; e < remote_first[b + 1]; ++e) {
+            const double reach = reach_factor * std::max(local_h[c], remote[e].h) * (1.0 + hair);
+            if (g0 * g0 + g1 * g1 + g2 * g2 >= reach * reach) continue;
+            Candidate cand{remote[e].rank, remote[e].h, {}, {}};
+            for (int k = 0; k < Dim; ++k) {
+              cand.lo[k] = box_.lo[k] + other[k] * width[k] - hair * width[k];
+              cand.hi[k] = box_.lo[k] + (other[k] + 1) * width[k] + hair * width[k];
+            }
+            candidates.push_back(cand);
+          }
+        }
+    if (candidates.empty()) continue;
+    for (std::size_t at = first[c]; at < first[c + 1]; ++at) {
+      const std::size_t i = by_cell[at];
+      for (const Candidate& cand : candidates) {
+        if (marked[cand.rank] == i) continue;
+        double d2 = 0.0;
+        for (int k = 0; k < Dim; ++k) {
+          const double d = axis_distance(p.x[i][k], cand.lo[k], cand.hi[k], box_.periodic[k],
+                                         box_.hi[k] - box_.lo[k]);
+          d2 += d * d;
+        }
+        const double reach = reach_factor * std::max(p.h[i], cand.h);
+        if (d2 < reach * reach) {
+          lists[cand.rank].push_back(i);
+          marked[cand.rank] = i;
+        }
+      }
+    }
+  }
+  send_.clear();
+  send_particles_.assign(ranks, 0);
+  for (int r = 0; r < ranks; ++r) {
+    // In index order, as the owner holds them (the cell walk above visits them by cell).
+    std::sort(lists[r].begin(), lists[r].end());
+    send_particles_[r] = static_cast<int>(lists[r].size());
+    send_.insert(send_.end(), lists[r].begin(), lists[r].end());
   }
   p.resize(n_owned);
   halo_ = 0;
-  refresh_halo(p, n_owned);
+  refresh_halo(p, n_owned, HaloFields::all);
   stats_.halo = halo_;
 }
 
 template <int Dim>
-void DomainDecomposition<Dim>::refresh_halo(ParticleSet<Dim>& p, std::size_t n_owned) {
+void DomainDecomposition<Dim>::refresh_halo(ParticleSet<Dim>& p, std::size_t n_owned,
+                                            HaloFields fields) {
   const int ranks = comm_.size();
-  std::vector<std::vector<double>> send(ranks);
-  for (int r = 0; r < ranks && !send_.empty(); ++r) {
-    send[r].reserve(send_[r].size() * packed_width<Dim>());
-    for (const std::size_t i : send_[r]) pack_particle(p, i, send[r]);
-  }
-  const auto received = comm_.all_to_all(send);
-  std::size_t n = 0;
-  for (const auto& part : received) n += part.size() / packed_width<Dim>();
-  if (halo_ != 0 && n != halo_)
+  const std::size_t width = halo_width<Dim>(fields);
+  send_counts_.assign(ranks, 0);
+  if (!send_particles_.empty())
+    for (int r = 0; r < ranks; ++r) send_counts_[r] = send_particles_[r] * static_cast<int>(width);
+  send_buffer_.resize(send_.size() * width);
+  for (std::size_t s = 0; s < send_.size(); ++s)
+    pack_fields(p, send_[s], fields, send_buffer_.data() + s * width);
+  comm_.all_to_all(send_buffer_, send_counts_, recv_buffer_, recv_counts_);
+  const std::size_t n = recv_buffer_.size() / width;
+  if (fields != HaloFields::all && n != halo_)
     throw std::logic_error("refresh_halo: the halo changed size between rebuilds");
   halo_ = n;
   if (p.size() < n_owned + n) p.resize(n_owned + n);
-  std::size_t i = n_owned;
-  for (const auto& part : received)
-    for (std::size_t at = 0; at < part.size(); at += packed_width<Dim>(), ++i)
-      unpack_particle(std::span<const double>(part.data() + at, packed_width<Dim>()), p, i);
+  for (std::size_t s = 0; s < n; ++s)
+    unpack_fields(recv_buffer_.data() + s * width, fields, p, n_owned + s);
 }
 
 template <int Dim>

@@ -240,7 +240,7 @@ void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
   bool in_place = !lists_.rebuild_forced() && blocks_.in_place(particles_, n_real_);
   if (domain_) in_place = domain_->comm().all(in_place);
   if (in_place) {
-    if (domain_) domain_->refresh_halo(particles_, n_real_);  // the halo follows its owners
+    if (domain_) domain_->refresh_halo(particles_, n_real_, HaloFields::moved);  // follow owners
     blocks_.update(particles_, eval_time_);  // ghosts follow their parents, the buffer its clock
   }
   // The lists hold while criterion (*) of cell_list.hpp does: relative motion within the skin.
@@ -302,7 +302,7 @@ void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
 
   apply_equation_of_state(particles_, IdealGas{scheme_.gamma}, 0, n_real_);
   update_switches(particles_, n_real_, dt_since_previous, scheme_);
-  if (domain_) domain_->refresh_halo(particles_, n_real_);  // what the force pass reads
+  if (domain_) domain_->refresh_halo(particles_, n_real_, HaloFields::evaluated);  // force pass
   blocks_.update(particles_, eval_time_);
   compute_forces(particles_, n_real_, lists_.list(), box, scheme_, force_work_);
   TimeStep ts = time_step(particles_, n_real_, force_work_.v_sig, scheme_);

@@ -85,29 +85,50 @@ void check_halo_against_brute_force(const Box<Dim>& box, std::size_t n) {
     EXPECT_EQ(d.owner(mine.x[i]), world().rank()) << "id " << mine.id[i];
     EXPECT_EQ(carried_v[i][0], double(mine.id[i])) << "a carried column lost its particle";
   }
-  d.make_halo(mine, owned, factor);
-  ASSERT_EQ(mine.size(), owned + d.halo_size());
-  std::set<std::int64_t> here;
-  for (std::size_t i = 0; i < mine.size(); ++i)
-    EXPECT_TRUE(here.insert(mine.id[i]).second) << "id " << mine.id[i] << " twice";
   // The oracle: every pair within factor * max(h_i, h_j), minimum image, over the whole set.
-  std::size_t missing = 0, pairs = 0;
-  for (std::size_t i = 0; i < owned; ++i) {
-    const std::size_t gi = std::size_t(mine.id[i]);
-    for (std::size_t j = 0; j < n; ++j) {
-      const double r = factor * std::max(all.h[gi], all.h[j]);
-      if (box.separation(all.x[gi], all.x[j]).squaredNorm() < r * r) {
-        ++pairs;
-        if (here.count(std::int64_t(j)) == 0) ++missing;
+  auto check_halo = [&](const char* when) {
+    d.make_halo(mine, owned, factor);
+    ASSERT_EQ(mine.size(), owned + d.halo_size());
+    std::set<std::int64_t> here;
+    for (std::size_t i = 0; i < mine.size(); ++i)
+      EXPECT_TRUE(here.insert(mine.id[i]).second) << "id " << mine.id[i] << " twice";
+    std::size_t missing = 0, pairs = 0;
+    for (std::size_t i = 0; i < owned; ++i) {
+      const std::size_t gi = std::size_t(mine.id[i]);
+      for (std::size_t j = 0; j < n; ++j) {
+        const double r = factor * std::max(all.h[gi], all.h[j]);
+        if (box.separation(all.x[gi], all.x[j]).squaredNorm() < r * r) {
+          ++pairs;
+          if (here.count(std::int64_t(j)) == 0) ++missing;
+        }
       }
     }
-  }
-  EXPECT_EQ(missing, 0u) << "of " << pairs << " pairs on rank " << world().rank();
+    EXPECT_EQ(missing, 0u) << "of " << pairs << " pairs on rank " << world().rank() << " " << when;
+  };
+  check_halo("after the migration");
+  // A density retry makes the halo again without a migration: particles are then not all in
+  // their owner's key range.
+  jiggle(all, box, 0.1, 13);
+  for (std::size_t i = 0; i < owned; ++i) mine.x[i] = all.x[std::size_t(mine.id[i])];
+  check_halo("after the particles moved on");
   // The halo's fields come from the owners.
   for (std::size_t i = 0; i < owned; ++i) mine.rho[i] = 2.0 * double(mine.id[i]) + 1.0;
-  d.refresh_halo(mine, owned);
+  d.refresh_halo(mine, owned, HaloFields::all);
   for (std::size_t i = owned; i < mine.size(); ++i)
     EXPECT_EQ(mine.rho[i], 2.0 * double(mine.id[i]) + 1.0) << "halo id " << mine.id[i];
+  // A partial refresh sends its fields and leaves the others as they were.
+  for (std::size_t i = 0; i < owned; ++i) {
+    mine.rho[i] = 3.0 * double(mine.id[i]);
+    mine.u[i] = 5.0 * double(mine.id[i]);
+  }
+  d.refresh_halo(mine, owned, HaloFields::evaluated);
+  for (std::size_t i = owned; i < mine.size(); ++i) {
+    EXPECT_EQ(mine.rho[i], 3.0 * double(mine.id[i])) << "halo id " << mine.id[i];
+    EXPECT_NE(mine.u[i], 5.0 * double(mine.id[i])) << "halo id " << mine.id[i];
+  }
+  d.refresh_halo(mine, owned, HaloFields::moved);
+  for (std::size_t i = owned; i < mine.size(); ++i)
+    EXPECT_EQ(mine.u[i], 5.0 * double(mine.id[i])) << "halo id " << mine.id[i];
   // Gathered on rank 0: every particle once, in id order, with its owner's values.
   const ParticleSet<Dim> back = d.gather(mine, owned);
   if (world().root()) {

@@ -19,14 +19,19 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(shockbench::app::version()));
   app.require_subcommand(1);
   shockbench::app::add_all_commands(app);
-  // Only `run` is decomposed over ranks so far; the other commands would each repeat the whole
-  // job on every rank.
-  if (shockbench::solver::Communicator::world().parallel() && argc > 1
-      && std::string(argv[1]) != "run") {
-    if (speaks)
-      std::cerr << "shockbench " << argv[1]
-                << ": only `run` is spread over MPI ranks yet; run this command without mpirun\n";
-    return 2;
+  // `run` is decomposed over the ranks and `verify` and `compare` share their runs out among
+  // them; the other commands would each repeat the whole job on every rank.
+  if (shockbench::solver::Communicator::world().parallel() && argc > 1) {
+    const std::string command = argv[1];
+    bool golden = false;
+    for (int k = 2; k < argc; ++k) golden = golden || std::string(argv[k]) == "--update-golden";
+    if ((command != "run" && command != "verify" && command != "compare") || golden) {
+      if (speaks)
+        std::cerr << "shockbench " << command << (golden ? " --update-golden" : "")
+                  << ": only run, verify and compare are spread over MPI ranks; run this "
+                     "command without mpirun\n";
+      return 2;
+    }
   }
   try {
     app.parse(argc, argv);

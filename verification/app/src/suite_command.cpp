@@ -16,6 +16,7 @@
 
 #include <shockbench/perf/machine_context.hpp>
 #include <shockbench/solver/io/atomic_write.hpp>
+#include <shockbench/solver/parallel/communicator.hpp>
 #include <shockbench/verification/config/parameter_set.hpp>
 #include <shockbench/verification/gates/golden.hpp>
 #include <shockbench/verification/suite/suite_results.hpp>
@@ -69,8 +70,10 @@ void print_event(const sv::RunEvent& e) {
   const auto& o = *e.outcome;
   std::string status = e.reused ? "kept" : (o.ok ? "ok" : "FAILED");
   char line[512];
-  std::snprintf(line, sizeof line, "[%3zu/%zu] %-36s %-6s %8s   elapsed %s%s%s\n", e.done, e.total,
-                e.run->folder.c_str(), status.c_str(),
+  char rank[24] = "";
+  if (e.rank >= 0) std::snprintf(rank, sizeof rank, "rank %d ", e.rank);
+  std::snprintf(line, sizeof line, "%s[%3zu/%zu] %-36s %-6s %8s   elapsed %s%s%s\n", rank, e.done,
+                e.total, e.run->folder.c_str(), status.c_str(),
                 duration_text(o.run.value("wall_s", 0.0)).c_str(),
                 duration_text(e.elapsed_s).c_str(), e.eta_s > 0 ? ", left ~" : "",
                 e.eta_s > 0 ? duration_text(e.eta_s).c_str() : "");
@@ -142,9 +145,12 @@ int update_golden(const SuiteOptions& o) {
   return status;
 }
 
-// The whole command; returns the exit status.
-int run_suite_command(const SuiteOptions& o, bool compare) {
+// The whole command on this rank; returns the exit status (rank 0's is the command's).
+int run_suite_on_rank(const SuiteOptions& o, bool compare) {
   const auto start = std::chrono::steady_clock::now();
+  const solver::Communicator& world = solver::Communicator::world();
+  // Every rank reads the same input and plans the same suite; rank 0 alone speaks and writes.
+  const bool speaks = world.root();
   sv::SuiteSelection selection;
   sv::CaseLibrary library = sv::CaseLibrary::embedded();
   std::optional<fs::path> case_dir;
@@ -167,7 +173,8 @@ int run_suite_command(const SuiteOptions& o, bool compare) {
     if (o.jobs < 0) throw sv::ParameterError("--jobs: must be >= 1");
     if (o.threads < 0) throw sv::ParameterError("--threads: must be >= 1");
   } catch (const std::invalid_argument& e) {
-    std::cerr << "shockbench " << (compare ? "compare" : "verify") << ": " << e.what() << "\n";
+    if (speaks)
+      std::cerr << "shockbench " << (compare ? "compare" : "verify") << ": " << e.what() << "\n";
     return 2;
   }
 
@@ -185,9 +192,13 @@ int run_suite_command(const SuiteOptions& o, bool compare) {
     // Every run's configuration is resolved before anything runs or is written: a bad key in a
     // case file stops the suite here, with its file and key, not after an hour.
     sv::estimate_costs(library, plan);
-    require_writable_folder(o.out.empty() ? fs::path("out") : fs::path(o.out), "--out");
+    if (speaks) require_writable_folder(o.out.empty() ? fs::path("out") : fs::path(o.out), "--out");
+    // The folder is rank 0's to make; the others wait for its verdict on it.
+    if (world.parallel() && world.broadcast(speaks ? "ok" : "", 0) != "ok")
+      throw sv::ParameterError("--out: not writable (see rank 0)");
   } catch (const std::invalid_argument& e) {
-    std::cerr << "shockbench " << (compare ? "compare" : "verify") << ": " << e.what() << "\n";
+    if (speaks)
+      std::cerr << "shockbench " << (compare ? "compare" : "verify") << ": " << e.what() << "\n";
     return 2;
   }
   const std::string name = compare ? "compare" : sv::to_string(selection.kind);
@@ -198,13 +209,29 @@ int run_suite_command(const SuiteOptions& o, bool compare) {
   ro.program = executable_path();
   ro.case_dir = case_dir;
   const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
-  ro.jobs = o.jobs > 0 ? o.jobs : cores;
-  ro.threads = o.threads;
+  if (world.parallel()) {
+    // A rank runs one run at a time with its share of its machine's cores.
+    ro.comm = &world;
+    ro.jobs = o.jobs > 0 ? o.jobs : 1;
+    ro.threads = o.threads > 0 ? o.threads : std::max(1, cores / world.ranks_on_node());
+  } else {
+    ro.jobs = o.jobs > 0 ? o.jobs : cores;
+    ro.threads = o.threads;
+  }
   ro.resume = o.resume;
   ro.snapshots = o.all_snapshots;
-  if (!o.quiet) {
-    std::fprintf(stderr, "%s suite: %zu runs, %zu gates, %d at a time; results in %s\n",
-                 name.c_str(), plan.runs.size(), plan.gates.size(), ro.jobs, out.string().c_str());
+  if (!o.quiet && speaks) {
+    if (world.parallel()) {
+      std::fprintf(stderr,
+                   "%s suite: %zu runs, %zu gates, over %d ranks (%d at a time each); "
+                   "results in %s\n",
+                   name.c_str(), plan.runs.size(), plan.gates.size(), world.size(), ro.jobs,
+                   out.string().c_str());
+    } else {
+      std::fprintf(stderr, "%s suite: %zu runs, %zu gates, %d at a time; results in %s\n",
+                   name.c_str(), plan.runs.size(), plan.gates.size(), ro.jobs,
+                   out.string().c_str());
+    }
   }
   sv::SuiteHeader header;
   header.suite = name;
@@ -212,6 +239,7 @@ int run_suite_command(const SuiteOptions& o, bool compare) {
   const auto outcomes = sv::run_suite(library, plan, ro, [&](const sv::RunEvent& e) {
     if (!o.quiet) print_event(e);
   });
+  if (!speaks) return 0;
 
   const auto gates = sv::judge_gates(plan, outcomes);
   const auto fits = sv::fit_suite(plan, outcomes);
@@ -241,6 +269,27 @@ int run_suite_command(const SuiteOptions& o, bool compare) {
                           && results["totals"]["runs_ok"] == results["totals"]["runs"];
   std::printf("total wall time %s\n", duration_text(header.wall_s).c_str());
   return all_passed && report_ok ? 0 : 1;
+}
+
+// Every rank ends with rank 0's status, so that the launcher's status is the command's.
+int run_suite_command(const SuiteOptions& o, bool compare) {
+  const solver::Communicator& world = solver::Communicator::world();
+  int status = 1;
+  std::string failure;
+  try {
+    status = run_suite_on_rank(o, compare);
+  } catch (const std::exception& e) {
+    if (!world.parallel()) throw;
+    failure = e.what();  // this rank's; rank 0's failure is the one reported
+  }
+  if (!world.parallel()) return status;
+  const std::string mine = failure.empty() ? std::to_string(status) : "failure:" + failure;
+  const std::string verdict = world.broadcast(mine, 0);
+  if (verdict.rfind("failure:", 0) == 0) {
+    if (world.root()) std::cerr << "shockbench: " << verdict.substr(8) << "\n";
+    return 1;
+  }
+  return std::stoi(verdict);
 }
 
 void add_common_options(CLI::App* cmd, SuiteOptions& o) {

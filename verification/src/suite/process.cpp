@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <shockbench/solver/parallel/communicator.hpp>
 #include <shockbench/verification/suite/process.hpp>
 
 extern char** environ;
@@ -25,6 +26,8 @@ std::vector<std::string> child_environment(const ProcessOptions& options) {
     const std::string key = entry.substr(0, entry.find('='));
     bool replaced = false;
     for (const auto& [k, v] : options.environment) replaced = replaced || k == key;
+    if (options.without_launcher_environment && solver::MpiSession::launcher_variable(key))
+      continue;
     if (!replaced) env.push_back(entry);
   }
   for (const auto& [k, v] : options.environment) env.push_back(k + "=" + v);

@@ -80,6 +80,7 @@ RunOutcome execute(const PlannedRun& r, const SuiteRunOptions& o, int threads) {
   if (!o.snapshots) argv.push_back("--no-snapshots");
   ProcessOptions po;
   po.environment = {{"OMP_NUM_THREADS", std::to_string(threads)}};
+  po.without_launcher_environment = o.comm != nullptr && o.comm->parallel();
   po.capture_stdout = true;  // the run's one-screen summary, kept beside its results
   const ProcessResult result = run_process(argv, po);
 
@@ -104,18 +105,41 @@ RunOutcome execute(const PlannedRun& r, const SuiteRunOptions& o, int threads) {
 
 }  // namespace
 
+std::vector<int> assign_runs(const SuitePlan& plan, int ranks) {
+  const std::size_t n = plan.runs.size();
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return run_cost(plan.runs[a]) > run_cost(plan.runs[b]);
+  });
+  std::vector<int> rank_of(n, 0);
+  std::vector<double> load(std::max(ranks, 1), 0.0);
+  for (const std::size_t i : order) {
+    const auto least = std::min_element(load.begin(), load.end());
+    rank_of[i] = static_cast<int>(least - load.begin());
+    *least += run_cost(plan.runs[i]);
+  }
+  return rank_of;
+}
+
 std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& plan,
                                   const SuiteRunOptions& options,
                                   const std::function<void(const RunEvent&)>& on_event) {
   const std::size_t n = plan.runs.size();
   std::vector<RunOutcome> outcomes(n);
+  const bool shared = options.comm != nullptr && options.comm->parallel();
+  const int rank = shared ? options.comm->rank() : 0;
+  const std::vector<int> rank_of = assign_runs(plan, shared ? options.comm->size() : 1);
+  std::size_t mine = 0;
+  for (const int r : rank_of) mine += r == rank ? 1 : 0;
   fs::create_directories(options.out / "runs");
   const int cores = std::max(1u, std::thread::hardware_concurrency());
   const int jobs = std::max(1, std::min<int>(options.jobs, int(std::max<std::size_t>(n, 1))));
   const int threads = std::max(1, (options.threads > 0 ? options.threads : cores) / jobs);
 
   double total_cost = 0.0;
-  for (const auto& r : plan.runs) total_cost += run_cost(r);
+  for (std::size_t i = 0; i < n; ++i)
+    if (rank_of[i] == rank) total_cost += run_cost(plan.runs[i]);
   const auto start = std::chrono::steady_clock::now();
   std::mutex mutex;
   std::size_t done = 0;
@@ -128,27 +152,29 @@ std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& p
     RunEvent e;
     e.index = i;
     e.done = done;
-    e.total = n;
+    e.total = mine;
+    e.rank = shared ? rank : -1;
     e.run = &plan.runs[i];
     e.outcome = &outcomes[i];
     e.reused = reused;
     e.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (executed_cost > 0 && done < n)
+    if (executed_cost > 0 && done < mine)
       e.eta_s = e.elapsed_s / executed_cost * (total_cost - done_cost);
-    if (done == n) e.eta_s = 0.0;
+    if (done == mine) e.eta_s = 0.0;
     if (on_event) on_event(e);
   };
 
   // The longest runs first (by estimated cost): with several jobs the suite then ends soon after
   // its longest run instead of waiting for one started last.
-  std::vector<std::size_t> order(n);
-  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < n; ++i)
+    if (rank_of[i] == rank) order.push_back(i);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return run_cost(plan.runs[a]) > run_cost(plan.runs[b]);
   });
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t k = next++; k < n; k = next++) {
+    for (std::size_t k = next++; k < order.size(); k = next++) {
       const std::size_t i = order[k];
       const PlannedRun& r = plan.runs[i];
       const fs::path folder = options.out / "runs" / r.folder;
@@ -172,6 +198,23 @@ std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& p
   for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  if (shared) {
+    options.comm->wait_for_all();
+    if (!options.comm->root()) return outcomes;
+    // The other ranks' runs, as they left them in their folders.
+    for (std::size_t i = 0; i < n; ++i) {
+      if (rank_of[i] == rank) continue;
+      const fs::path folder = options.out / "runs" / plan.runs[i].folder;
+      try {
+        outcomes[i] = read_run_folder(folder);
+        if (!outcomes[i].ok && outcomes[i].error.empty()) outcomes[i].error = "failed";
+      } catch (const std::exception& e) {
+        outcomes[i].ok = false;
+        outcomes[i].folder = folder;
+        outcomes[i].error = e.what();
+      }
+    }
+  }
   // Every run of this suite has ended, so what is left in .partial is a killed suite's.
   std::error_code ec;
   fs::remove_all(options.out / "runs" / ".partial", ec);

@@ -30,17 +30,26 @@ class Communicator {
   std::int64_t sum(std::int64_t value) const;
   double min(double value) const;
   double max(double value) const;
+  void max(std::span<double> values) const;  // element-wise, in place
   bool any(bool value) const;
   bool all(bool value) const { return !any(!value); }
   // Every rank's values, in rank order (counts may differ).
   std::vector<std::vector<double>> all_gather(std::span<const double> values) const;
   // Every rank's values on the root, in rank order (empty elsewhere).
   std::vector<std::vector<double>> gather(std::span<const double> values, int root) const;
-  // send[r] goes to rank r; returns what each rank sent here, by source rank.
-  std::vector<std::vector<double>> all_to_all(const std::vector<std::vector<double>>& send) const;
+  // send holds the parts for ranks 0, 1, ... back to back, send_counts[r] values for rank r;
+  // recv receives what every rank sent here in source-rank order, recv_counts[r] from rank r.
+  // The output vectors keep their capacity, so a caller that owns them allocates once.
+  void all_to_all(std::span<const double> send, std::span<const int> send_counts,
+                  std::vector<double>& recv, std::vector<int>& recv_counts) const;
   // The root's text on every rank.
   std::string broadcast(const std::string& text, int root) const;
   void barrier() const;
+  // A barrier that sleeps while it waits, for a rank that may wait minutes for the others (a
+  // spinning wait would take a core from a neighbour's run).
+  void wait_for_all() const;
+  // How many ranks of this world share this rank's machine (1 without MPI).
+  int ranks_on_node() const;
 
   // Bytes this rank has sent through all_to_all since it began (the halo and migration traffic).
   std::size_t bytes_sent() const { return bytes_sent_; }
@@ -64,6 +73,9 @@ class MpiSession {
 
   // True when the environment says a launcher started this process.
   static bool launched();
+  // Whether an environment variable is one a launcher sets for its processes: a program this
+  // rank starts must not see them, or it would take itself for a rank of this job.
+  static bool launcher_variable(const std::string& name);
   // Ends every rank at once with `status` (a rank that cannot go on).
   [[noreturn]] static void abort(int status);
 

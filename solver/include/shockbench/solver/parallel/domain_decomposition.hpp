@@ -2,7 +2,9 @@
 // A run's particles split over MPI ranks (docs/architecture.md, "MPI"): each rank owns a
 // contiguous range of a Morton (Z-order) key over the box, cut at equal particle counts from one
 // global histogram of the keys, and holds a halo: a copy of every other rank's particle that can
-// be a neighbour of one of its own, periodic images by minimum image like the serial run's. A
+// be a neighbour of one of its own, periodic images by minimum image like the serial run's. The
+// histogram's bins are the cells of a coarse grid (2^12 cells: 16^3, 64^2 or 4096); the halo is
+// chosen against the cells the other ranks hold particles in, with their largest h there. A
 // rank whose domain touches a wall makes the wall images of its halo itself (they are its
 // halo's images, made with its own).
 //
@@ -29,6 +31,11 @@ struct CarriedColumns {
   std::vector<std::vector<double>*> scalars;
 };
 
+// Which fields a refresh sends: all of them, what the step changed before the density pass
+// (position, velocity, u, h, alpha, level), or what the density pass and the switches made
+// for the force pass (rho, p, c, h, Omega, alpha, div v, |curl v|).
+enum class HaloFields { all, moved, evaluated };
+
 struct DecompositionStats {
   std::size_t owned = 0, halo = 0;  // this rank's, at the last rebuild
   std::size_t migrations = 0, rebalances = 0;
@@ -50,11 +57,11 @@ class DomainDecomposition {
   // particle [0, n_owned) (and its carried columns) to its owner. Drops anything after n_owned.
   void migrate(ParticleSet<Dim>& particles, std::size_t& n_owned, CarriedColumns<Dim> carried);
   // Appends the halo after the owned particles: every other rank's particle j within
-  // reach_factor * max(h_j, largest h of this rank) of this rank's bounding box (minimum image in
-  // periodic directions), all fields. Collective.
+  // reach_factor * max(h_j, this rank's largest h in the cell) of a coarse cell this rank holds
+  // particles in (minimum image in periodic directions), all fields. Collective.
   void make_halo(ParticleSet<Dim>& particles, std::size_t n_owned, double reach_factor);
-  // Refreshes every field of the halo from the owners (the same particles as make_halo chose).
-  void refresh_halo(ParticleSet<Dim>& particles, std::size_t n_owned);
+  // Refreshes those fields of the halo from the owners (the particles make_halo chose).
+  void refresh_halo(ParticleSet<Dim>& particles, std::size_t n_owned, HaloFields fields);
   std::size_t halo_size() const { return halo_; }
 
   // Every rank's owned particles gathered on rank 0 in id order (empty elsewhere). Collective.
@@ -70,10 +77,14 @@ class DomainDecomposition {
   const Communicator& comm_;
   Box<Dim> box_;
   double threshold_;
-  std::vector<std::uint64_t> cuts_;             // rank r owns keys in [cuts_[r], cuts_[r + 1])
-  std::vector<std::vector<std::size_t>> send_;  // halo: owned indices sent to each rank
+  std::vector<std::uint64_t> cuts_;  // rank r owns keys in [cuts_[r], cuts_[r + 1])
+  std::vector<std::size_t> send_;    // halo: owned indices, grouped by the rank they go to
+  std::vector<int> send_particles_;  // how many of send_ go to each rank
   std::size_t halo_ = 0;
   DecompositionStats stats_;
+  // Buffers kept from step to step: a refresh allocates nothing once they have grown.
+  std::vector<double> send_buffer_, recv_buffer_;
+  std::vector<int> send_counts_, recv_counts_;
 };
 
 // Particles as doubles for the wire (every ParticleSet field; id and level exactly).

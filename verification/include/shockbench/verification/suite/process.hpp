@@ -13,6 +13,9 @@ namespace shockbench::verification {
 struct ProcessOptions {
   // Added to (or replacing in) the inherited environment, e.g. {"OMP_NUM_THREADS", "1"}.
   std::vector<std::pair<std::string, std::string>> environment;
+  // Leave out what an MPI launcher set for this process: the child is a program of its own, not
+  // a rank of this job.
+  bool without_launcher_environment = false;
   bool capture_stdout = false;    // collect standard output into ProcessResult::out
   bool stdout_to_stderr = false;  // else send the child's standard output to our standard error
   bool quiet_stderr = false;      // discard the child's standard error

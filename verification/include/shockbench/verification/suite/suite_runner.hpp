@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <shockbench/solver/parallel/communicator.hpp>
 #include <shockbench/verification/run/case_run.hpp>
 #include <shockbench/verification/suite/suite_plan.hpp>
 
@@ -24,11 +25,15 @@ struct SuiteRunOptions {
   int threads = 0;                                // threads in all (0: the machine's cores)
   bool resume = false;    // keep finished runs with the same configuration hash
   bool snapshots = true;  // every snapshot, or only the final one
+  // Under MPI, the ranks that share the suite: each runs its share of the runs (the costliest
+  // first, to the rank with the least work so far), and rank 0 gathers every outcome.
+  const solver::Communicator* comm = nullptr;
 };
 
 // How one run ended, for progress lines.
 struct RunEvent {
-  std::size_t index = 0, done = 0, total = 0;
+  std::size_t index = 0, done = 0, total = 0;  // done and total count this rank's runs
+  int rank = -1;                               // the rank that ran it, when the suite is shared
   const PlannedRun* run = nullptr;
   const RunOutcome* outcome = nullptr;
   bool reused = false;     // kept from an earlier suite (--resume)
@@ -36,7 +41,12 @@ struct RunEvent {
   double eta_s = -1.0;     // estimate of the time left; < 0 when unknown
 };
 
-// Runs (or reuses) every run of the plan, the costliest first; the outcomes are in plan order.
+// Which rank runs each run: the runs by falling cost, each to the rank with the least estimated
+// work so far (the lowest such rank on a tie); the same on every rank.
+std::vector<int> assign_runs(const SuitePlan& plan, int ranks);
+
+// Runs (or reuses) every run of the plan, the costliest first; the outcomes are in plan order
+// (on rank 0 all of them; on another rank its own, the rest left empty).
 // Never throws for a failing run: its outcome has ok = false and the error. `on_event` is called
 // (from one thread at a time) as each run ends.
 std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& plan,
