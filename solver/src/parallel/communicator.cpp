@@ -156,6 +156,15 @@ std::int64_t Communicator::sum(std::int64_t value) const {
   return total;
 }
 
+void Communicator::sum(std::span<std::int64_t> values) const {
+  if (size_ == 1 || values.empty()) return;
+#if SHOCKBENCH_HAVE_MPI
+  check(MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_INT64_T,
+                      MPI_SUM, MPI_COMM_WORLD),
+        "MPI_Allreduce");
+#endif
+}
+
 double Communicator::min(double value) const {
   return extreme(value, false);
 }

@@ -157,18 +157,18 @@ template <int Dim>
 void DomainDecomposition<Dim>::cut(const ParticleSet<Dim>& p, std::size_t n,
                                    bool local_counts_only) {
   constexpr int shift = 63 - histogram_bits;
-  std::vector<double> counts(std::size_t(1) << histogram_bits, 0.0);
-  for (std::size_t i = 0; i < n; ++i) counts[key(p.x[i]) >> shift] += 1.0;
-  if (!local_counts_only) comm_.sum(counts);
-  const double total = std::accumulate(counts.begin(), counts.end(), 0.0);
+  std::vector<std::int64_t> counts(std::size_t(1) << histogram_bits, 0);
+  for (std::size_t i = 0; i < n; ++i) ++counts[key(p.x[i]) >> shift];
+  if (!local_counts_only) comm_.sum(std::span<std::int64_t>(counts));
+  const std::int64_t total = std::accumulate(counts.begin(), counts.end(), std::int64_t(0));
   const int ranks = comm_.size();
   cuts_.assign(ranks + 1, key_end);
   cuts_[0] = 0;
-  double before = 0.0;
+  std::int64_t before = 0;
   int r = 1;
   for (std::size_t b = 0; b < counts.size() && r < ranks; ++b) {
     // Rank r starts at the first bin whose start has at least r / ranks of the particles before.
-    while (r < ranks && before >= total * r / ranks) cuts_[r++] = std::uint64_t(b) << shift;
+    while (r < ranks && before * ranks >= total * r) cuts_[r++] = std::uint64_t(b) << shift;
     before += counts[b];
   }
   ++stats_.rebalances;
@@ -193,12 +193,12 @@ void DomainDecomposition<Dim>::migrate(ParticleSet<Dim>& p, std::size_t& n_owned
   const int ranks = comm_.size();
   const int me = comm_.rank();
   // The counts each rank would own under the current cuts decide whether to cut again.
-  std::vector<double> destined(ranks, 0.0);
-  for (std::size_t i = 0; i < n_owned; ++i) destined[owner(p.x[i])] += 1.0;
-  comm_.sum(destined);
-  const double total = std::accumulate(destined.begin(), destined.end(), 0.0);
+  std::vector<std::int64_t> destined(ranks, 0);
+  for (std::size_t i = 0; i < n_owned; ++i) ++destined[owner(p.x[i])];
+  comm_.sum(std::span<std::int64_t>(destined));
+  const double total = double(std::accumulate(destined.begin(), destined.end(), std::int64_t(0)));
   const double mean = total / ranks;
-  const double worst = *std::max_element(destined.begin(), destined.end());
+  const double worst = double(*std::max_element(destined.begin(), destined.end()));
   if (mean > 0 && worst / mean - 1.0 > threshold_) cut(p, n_owned, false);
 
   // A column travels when it is live (one value per owned particle) on every rank, so that all

@@ -28,6 +28,8 @@ class Communicator {
   double sum(double value) const;
   void sum(std::span<double> values) const;  // element-wise, in place
   std::int64_t sum(std::int64_t value) const;
+  // Element-wise, in place; integer sums are exact in any order, so one reduction does.
+  void sum(std::span<std::int64_t> values) const;
   double min(double value) const;
   double max(double value) const;
   void max(std::span<double> values) const;  // element-wise, in place
