@@ -41,7 +41,8 @@ struct SwiftOptions {
   bool double_velocities = false;
   std::array<double, 3> box = {1.0, 1.0, 1.0};
   double unit_length = 1.0, unit_mass = 1.0, unit_time = 1.0;
-  std::string leave_out;  // a PartType0 dataset not to write
+  bool units_group = true;  // false: no /Units at all
+  std::string leave_out;    // a PartType0 dataset not to write
   bool coordinates_two_columns = false;
   unsigned long long total_particles = 0;  // NumPart_Total if > N: one file of several
 };
@@ -162,7 +163,7 @@ inline void write_swift_layout(const std::filesystem::path& path, const ForeignP
       text_attribute(header.get(), "RunName", "fixture");
     }
   }
-  {
+  if (o.units_group) {
     Id units(H5Gcreate2(file.get(), "/Units", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     const double one = 1.0;
     attribute(units.get(), "Unit mass in cgs (U_M)", H5T_NATIVE_DOUBLE, &o.unit_mass, 1);

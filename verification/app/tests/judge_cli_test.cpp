@@ -168,7 +168,7 @@ TEST(JudgeCli, PrintsWhatItReadAndTheNorms) {
   EXPECT_NE(p.out.find("note: density derived from the smoothing length: rho = m (1.2 / h)^3"),
             std::string::npos)
       << p.out;
-  EXPECT_NE(p.out.find("note: code units of the file assumed (udist = 3.086e+18"),
+  EXPECT_NE(p.out.find("units: code units of the file assumed (udist = 3.086e+18"),
             std::string::npos)
       << p.out;
   EXPECT_NE(p.out.find("  p     bin       binned-r    2.0000e-02"), std::string::npos) << p.out;

@@ -66,6 +66,11 @@ std::string unique_folder(const std::string& base, const std::vector<JudgedSnaps
   }
 }
 
+// What judge assumed of the file's units, or null when they are 1 (or the layout has none).
+nlohmann::json units_json(const ParticleTable& t) {
+  return t.units.empty() ? nlohmann::json(nullptr) : nlohmann::json(t.units);
+}
+
 nlohmann::json run_description(const JudgedSnapshot& s, const CaseSettings& settings) {
   nlohmann::json notes = s.table.notes;
   return {{"case", settings.case_name},
@@ -81,6 +86,7 @@ nlohmann::json run_description(const JudgedSnapshot& s, const CaseSettings& sett
           {"snapshot", s.table.file.string()},
           {"format", std::string(to_string(s.table.format))},
           {"notes", notes},
+          {"units", units_json(s.table)},
           {"overrides", s.run.request.overrides},
           {"judged_by", "shockbench judge"},
           {"git_commit", git_commit()},
@@ -333,6 +339,7 @@ std::string judge_summary(const JudgeResult& r) {
                   s.table.size(), s.time, s.gamma, s.run.request.resolution, s.run.folder.c_str());
     out += line;
     for (const auto& note : s.table.notes) out += "  note: " + note + "\n";
+    if (!s.table.units.empty()) out += "  units: " + s.table.units + "\n";
     std::snprintf(line, sizeof line, "  %-5s %-9s %-9s %12s %12s %12s   mask\n", "field",
                   "weighting", "profile", "L1", "L2", "Linf");
     out += line;
@@ -379,6 +386,7 @@ void write_judgement(const JudgeResult& r, const fs::path& out, const std::strin
                        {"folder", "runs/" + s.run.folder},
                        {"resolution", s.run.request.resolution},
                        {"time", s.time},
+                       {"units", units_json(s.table)},
                        {"metrics", s.outcome.metrics}});
   }
   fs::create_directories(out / "runs");

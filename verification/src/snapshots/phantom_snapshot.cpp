@@ -78,13 +78,13 @@ ParticleTable read_phantom(const std::filesystem::path& file, int dim) {
   bool identity = true;
   for (const char* key : {"udist", "umass", "utime"}) {
     const auto v = f.scalar(std::string("/header/") + key);
-    if (v && *v != 1.0) identity = false;
+    if (!v || *v != 1.0) identity = false;
     units += (units.empty() ? "" : ", ") + std::string(key) + " = "
              + (v ? short_text(*v) : std::string("?"));
   }
   if (!identity)
-    t.notes.push_back("code units of the file assumed (" + units
-                      + "): the case's values are read in those units, nothing is converted");
+    t.units = "code units of the file assumed (" + units
+              + "): the case's values are read in those units, nothing is converted";
   return t;
 }
 

@@ -37,12 +37,12 @@ std::vector<std::array<double, 3>> triples(const std::vector<double>& flat) {
   return out;
 }
 
-// A note when the file's units are not the identity: the case's numbers are taken in them.
-void note_units(const h5::File& f, ParticleTable& t) {
-  if (!f.has("/Units")) {
-    t.notes.push_back("no /Units group: code units assumed");
-    return;
-  }
+// What judge assumes of the file's units when they are not 1 (or are not given): a missing
+// attribute counts as not 1, since the file leaves its unit unknown.
+std::string assumed_units(const h5::File& f) {
+  if (!f.has("/Units"))
+    return "code units assumed: no /Units group, so the case's values are taken in the file's "
+           "units";
   std::string units;
   bool identity = true;
   for (const auto& [name, symbol] :
@@ -50,13 +50,13 @@ void note_units(const h5::File& f, ParticleTable& t) {
         {"Unit mass in cgs (U_M)", "U_M"},
         {"Unit time in cgs (U_t)", "U_t"}}) {
     const auto v = f.attribute_number("/Units", name);
-    if (v && *v != 1.0) identity = false;
+    if (!v || *v != 1.0) identity = false;
     units += (units.empty() ? "" : ", ") + std::string(symbol) + " = "
              + (v ? short_text(*v) : std::string("?"));
   }
-  if (!identity)
-    t.notes.push_back("code units of the file assumed (" + units
-                      + "): the case's values are read in those units, nothing is converted");
+  if (identity) return "";
+  return "code units of the file assumed (/Units " + units
+         + "): the case's values are read in those units, nothing is converted";
 }
 
 }  // namespace
@@ -135,7 +135,7 @@ ParticleTable read_swift(const std::filesystem::path& file, int dim) {
   t.notes.push_back("h = " + short_text(gamma_k) + " h_SWIFT / 2 (half the kernel support; "
                     + (kernel_gamma ? "/HydroScheme Kernel gamma" : "the cubic spline's, assumed")
                     + ")");
-  note_units(f, t);
+  t.units = assumed_units(f);
   t.variant = "swift";
   if (const auto scheme = f.attribute_text("/HydroScheme", "Scheme"); scheme && !scheme->empty())
     t.notes.push_back("scheme: " + *scheme);

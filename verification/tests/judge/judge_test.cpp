@@ -4,16 +4,20 @@
 // relative where the layout stores doubles, to float precision where it stores floats.
 
 #include <cmath>
+#include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <shockbench/testing/close_to.hpp>
 #include <shockbench/testing/files.hpp>
 #include <shockbench/testing/foreign_snapshots.hpp>
 #include <shockbench/testing/shock_fixtures.hpp>
 #include <shockbench/verification/judge/judge.hpp>
+#include <shockbench/verification/norms/errors_file.hpp>
 
 namespace shockbench::verification {
 namespace {
@@ -200,6 +204,54 @@ TEST(Judge, SnapshotOriginCentresASwiftBlastInAUnitBox) {
   }
   EXPECT_NEAR(centred.snapshots[0].outcome.metrics["shock_radius_exact"].get<double>(), 0.318,
               1e-3);
+}
+
+TEST(Judge, SwiftUnitsThatAreNot1AreStatedAsAssumedAndNothingIsConverted) {
+  // The cases' values have no units, so a file's are never converted: the same particles in
+  // galactic units (kpc, 1e10 solar masses, kpc / (km/s)) or with no /Units give the rows of the
+  // file in units of 1 bit for bit, and the summary, run.json and metrics.json say which code
+  // units were assumed.
+  st::TemporaryFolder dir("judge_units");
+  const st::ForeignParticles p = st::sod_particles(0.2, kDelta);
+  st::SwiftOptions galactic;
+  galactic.unit_length = 3.08567758e21;
+  galactic.unit_mass = 1.98841e43;
+  galactic.unit_time = 3.08567758e16;
+  st::SwiftOptions bare;
+  bare.units_group = false;
+  st::write_swift_layout(dir.path / "unit.hdf5", p);
+  st::write_swift_layout(dir.path / "galactic.hdf5", p, galactic);
+  st::write_swift_layout(dir.path / "bare.hdf5", p, bare);
+  const JudgeResult unit = judge_files({dir.path / "unit.hdf5"}, "sod");
+  const JudgeResult in_galactic = judge_files({dir.path / "galactic.hdf5"}, "sod");
+  const JudgeResult in_none = judge_files({dir.path / "bare.hdf5"}, "sod");
+  const std::string stated =
+      "code units of the file assumed (/Units U_L = 3.08568e+21, U_M = 1.98841e+43, U_t = "
+      "3.08568e+16): the case's values are read in those units, nothing is converted";
+  EXPECT_EQ(unit.snapshots[0].table.units, "");
+  EXPECT_EQ(in_galactic.snapshots[0].table.units, stated);
+  EXPECT_EQ(in_none.snapshots[0].table.units,
+            "code units assumed: no /Units group, so the case's values are taken in the file's "
+            "units");
+  for (const JudgeResult* r : {&in_galactic, &in_none}) {
+    EXPECT_EQ(errors_json(r->snapshots[0].outcome.errors),
+              errors_json(unit.snapshots[0].outcome.errors));
+    EXPECT_EQ(r->snapshots[0].outcome.metrics, unit.snapshots[0].outcome.metrics);
+  }
+  EXPECT_EQ(judge_summary(unit).find("units:"), std::string::npos) << judge_summary(unit);
+  EXPECT_NE(judge_summary(in_galactic).find("\n  units: " + stated + "\n"), std::string::npos)
+      << judge_summary(in_galactic);
+
+  auto written = [&](const JudgeResult& r, const std::string& name) {
+    write_judgement(r, dir.path / name, "2024-01-01T00:00:00Z", 0.0, false);
+    std::ifstream metrics(dir.path / name / "metrics.json");
+    std::ifstream run(dir.path / name / "runs" / r.snapshots[0].run.folder / "run.json");
+    return std::pair(nlohmann::json::parse(metrics)[0]["units"],
+                     nlohmann::json::parse(run)["units"]);
+  };
+  EXPECT_EQ(written(in_galactic, "galactic"),
+            std::pair(nlohmann::json(stated), nlohmann::json(stated)));
+  EXPECT_EQ(written(unit, "unit"), std::pair(nlohmann::json(nullptr), nlohmann::json(nullptr)));
 }
 
 // Messages name the file and what is wrong.

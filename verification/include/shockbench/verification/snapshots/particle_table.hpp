@@ -35,6 +35,10 @@ struct ParticleTable {
   std::string variant;               // the code or scheme that wrote it
   std::size_t steps = 0;             // steps taken, where the file says
   std::vector<std::string> notes;    // what was assumed, converted or left out, for the summary
+  // The cases' values have no units, so a file's are never converted: when they are not 1, or the
+  // file does not say, this states that the file's code units were assumed and which they are
+  // (empty: units of 1, or a layout without units).
+  std::string units;
 
   std::size_t size() const { return x.size(); }
 };
