@@ -296,21 +296,32 @@ void write_report_snapshot(const JudgedSnapshot& s, const fs::path& folder) {
   write_reference(s.sampled, *s.exact, s.time, file);
 }
 
+// The request's own checks, before any file is read: `count` snapshots or tables.
+void check_request(const CaseLibrary& library, const JudgeRequest& request, std::size_t count) {
+  if (count == 0) throw ParameterError("SNAPSHOT: at least one file is required");
+  if (request.case_name.empty())
+    throw ParameterError("--case: required (the case whose exact solution judges the snapshots)");
+  if (!request.resolutions.empty() && request.resolutions.size() != count)
+    throw ParameterError("--resolution: " + std::to_string(request.resolutions.size())
+                         + " labels for " + std::to_string(count)
+                         + " snapshots (one per snapshot, in order)");
+  (void)library.case_parameters(request.case_name);  // an unknown case before any file is read
+}
+
 }  // namespace
 
 JudgeResult judge_snapshots(const CaseLibrary& library, const JudgeRequest& request,
                             const std::vector<Gate>* gates) {
-  if (request.snapshots.empty()) throw ParameterError("SNAPSHOT: at least one file is required");
-  if (request.case_name.empty())
-    throw ParameterError("--case: required (the case whose exact solution judges the snapshots)");
-  if (!request.resolutions.empty() && request.resolutions.size() != request.snapshots.size())
-    throw ParameterError("--resolution: " + std::to_string(request.resolutions.size())
-                         + " labels for " + std::to_string(request.snapshots.size())
-                         + " snapshots (one per snapshot, in order)");
-  (void)library.case_parameters(request.case_name);  // an unknown case before any file is read
+  check_request(library, request, request.snapshots.size());
   std::vector<ParticleTable> tables;
   for (const auto& file : request.snapshots)
     tables.push_back(read_particle_table(file, request.format, request.dim));
+  return judge_tables(library, request, std::move(tables), gates);
+}
+
+JudgeResult judge_tables(const CaseLibrary& library, const JudgeRequest& request,
+                         std::vector<ParticleTable> tables, const std::vector<Gate>* gates) {
+  check_request(library, request, tables.size());
   JudgeResult r;
   r.case_name = request.case_name;
   r.dim = common_dimension(library, request, tables);

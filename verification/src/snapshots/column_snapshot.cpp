@@ -21,6 +21,8 @@ namespace {
 
 const std::vector<std::string> kColumns = {"x", "y",   "z", "vx", "vy", "vz",
                                            "m", "rho", "p", "u",  "h"};
+const char* const kVelocity[3] = {"vx", "vy", "vz"};
+const char* const kScalars[5] = {"m", "rho", "p", "u", "h"};
 
 std::string allowed_columns() {
   std::string out;
@@ -42,6 +44,24 @@ std::vector<std::string> split(const std::string& line, bool commas) {
     for (std::string item; s >> item;) out.push_back(item);
   }
   return out;
+}
+
+// The dimension the coordinate columns give, checking that each coordinate has its velocity and
+// no velocity lacks its coordinate; `what` names the file or the arrays in messages.
+int column_dimension(const std::string& what, const std::map<std::string, std::size_t>& column) {
+  const bool has_y = column.count("y"), has_z = column.count("z");
+  if (!column.count("x") || (has_z && !has_y))
+    throw ParameterError(what + ": the columns need x (1D), x, y (2D) or x, y, z (3D)");
+  const int dim = has_z ? 3 : has_y ? 2 : 1;
+  for (int k = 0; k < 3; ++k) {
+    if (k < dim && !column.count(kVelocity[k]))
+      throw ParameterError(what + ": a " + std::to_string(dim) + "D file needs column "
+                           + kVelocity[k]);
+    if (k >= dim && column.count(kVelocity[k]))
+      throw ParameterError(what + ": column " + kVelocity[k] + " without a coordinate " + "xyz"[k]
+                           + " (a " + std::to_string(dim) + "D file)");
+  }
+  return dim;
 }
 
 }  // namespace
@@ -86,21 +106,8 @@ ParticleTable read_columns(const std::filesystem::path& file) {
   t.file = file;
   t.format = SnapshotFormat::columns;
   t.variant = "columns";
-  const bool has_y = column.count("y"), has_z = column.count("z");
-  if (!column.count("x") || (has_z && !has_y))
-    throw ParameterError(name + ": the columns need x (1D), x, y (2D) or x, y, z (3D)");
-  t.dim = has_z ? 3 : has_y ? 2 : 1;
-  const char* velocity[3] = {"vx", "vy", "vz"};
-  for (int k = 0; k < 3; ++k) {
-    if (k < t.dim && !column.count(velocity[k]))
-      throw ParameterError(name + ": a " + std::to_string(t.dim) + "D file needs column "
-                           + velocity[k]);
-    if (k >= t.dim && column.count(velocity[k]))
-      throw ParameterError(name + ": column " + velocity[k] + " without a coordinate " + "xyz"[k]
-                           + " (a " + std::to_string(t.dim) + "D file)");
-  }
+  t.dim = column_dimension(name, column);
   std::array<std::vector<double>*, 5> scalars = {&t.m, &t.rho, &t.p, &t.u, &t.h};
-  const char* scalar_names[5] = {"m", "rho", "p", "u", "h"};
   while (std::getline(lines, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -123,15 +130,51 @@ ParticleTable read_columns(const std::filesystem::path& file) {
     std::array<double, 3> x = {0.0, 0.0, 0.0}, v = {0.0, 0.0, 0.0};
     for (int k = 0; k < t.dim; ++k) {
       x[k] = value(std::string(1, "xyz"[k]));
-      v[k] = value(velocity[k]);
+      v[k] = value(kVelocity[k]);
     }
     t.x.push_back(x);
     t.v.push_back(v);
     for (int s = 0; s < 5; ++s) {
-      if (column.count(scalar_names[s])) scalars[s]->push_back(value(scalar_names[s]));
+      if (column.count(kScalars[s])) scalars[s]->push_back(value(kScalars[s]));
     }
   }
   if (t.x.empty()) throw ParameterError(name + ": the header is followed by no particle");
+  return t;
+}
+
+ParticleTable table_from_columns(const std::string& name,
+                                 const std::map<std::string, std::vector<double>>& columns) {
+  std::map<std::string, std::size_t> column;
+  const std::size_t n = columns.empty() ? 0 : columns.begin()->second.size();
+  for (const auto& [key, values] : columns) {
+    if (std::find(kColumns.begin(), kColumns.end(), key) == kColumns.end())
+      throw ParameterError(name + ": column '" + key + "' is not one of " + allowed_columns());
+    if (values.size() != n)
+      throw ParameterError(name + ": column " + key + " has " + std::to_string(values.size())
+                           + " values, column " + columns.begin()->first + " " + std::to_string(n)
+                           + " (one per particle)");
+    column.emplace(key, column.size());
+  }
+  ParticleTable t;
+  t.file = name;
+  t.format = SnapshotFormat::columns;
+  t.variant = "columns";
+  t.dim = column_dimension(name, column);
+  if (n == 0) throw ParameterError(name + ": the columns hold no particle");
+  t.x.assign(n, {0.0, 0.0, 0.0});
+  t.v.assign(n, {0.0, 0.0, 0.0});
+  for (int k = 0; k < t.dim; ++k) {
+    const std::vector<double>& x = columns.at(std::string(1, "xyz"[k]));
+    const std::vector<double>& v = columns.at(kVelocity[k]);
+    for (std::size_t i = 0; i < n; ++i) {
+      t.x[i][k] = x[i];
+      t.v[i][k] = v[i];
+    }
+  }
+  std::array<std::vector<double>*, 5> scalars = {&t.m, &t.rho, &t.p, &t.u, &t.h};
+  for (int s = 0; s < 5; ++s) {
+    if (const auto it = columns.find(kScalars[s]); it != columns.end()) *scalars[s] = it->second;
+  }
   return t;
 }
 

@@ -1,6 +1,9 @@
 // The snapshot readers one by one: which layout a file is detected as, and what each reads.
 
+#include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -101,6 +104,51 @@ TEST(SnapshotFormats, CompleteFieldsDerivesWhatAFileLacks) {
   bad.p.clear();
   bad.rho = {0.0};
   EXPECT_THROW(complete_fields(bad, 1.4), ParameterError);
+}
+
+TEST(SnapshotFormats, ColumnsInMemoryReadAsTheSameColumnsInAFile) {
+  st::TemporaryFolder dir("formats_columns");
+  st::write_text(dir.path / "cols.csv",
+                 "x,y,vx,vy,m,rho,u\n0.25,0.5,1,2,0.1,3,4\n0.75,0.5,5,6,0.1,7,8\n");
+  const ParticleTable file = read_particle_table(dir.path / "cols.csv", std::nullopt);
+  const std::map<std::string, std::vector<double>> columns = {
+      {"x", {0.25, 0.75}}, {"y", {0.5, 0.5}}, {"vx", {1, 5}}, {"vy", {2, 6}},
+      {"m", {0.1, 0.1}},   {"rho", {3, 7}},   {"u", {4, 8}}};
+  const ParticleTable memory = table_from_columns("arrays", columns);
+  EXPECT_EQ(memory.file, "arrays");
+  EXPECT_EQ(memory.format, SnapshotFormat::columns);
+  EXPECT_EQ(memory.dim, file.dim);
+  EXPECT_EQ(memory.x, file.x);
+  EXPECT_EQ(memory.v, file.v);
+  EXPECT_EQ(memory.m, file.m);
+  EXPECT_EQ(memory.rho, file.rho);
+  EXPECT_EQ(memory.u, file.u);
+  EXPECT_TRUE(memory.p.empty() && memory.h.empty());
+  auto refused = [&](std::map<std::string, std::vector<double>> c, const std::string& words) {
+    try {
+      (void)table_from_columns("arrays", c);
+      ADD_FAILURE() << "accepted; expected '" << words << "'";
+    } catch (const ParameterError& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  auto without = [&](const std::string& key) {
+    auto c = columns;
+    c.erase(key);
+    return c;
+  };
+  auto with = [&](const std::string& key, std::vector<double> values) {
+    auto c = columns;
+    c[key] = std::move(values);
+    return c;
+  };
+  refused(without("vy"), "arrays: a 2D file needs column vy");
+  refused(without("x"), "arrays: the columns need x (1D), x, y (2D) or x, y, z (3D)");
+  refused(with("vz", {0, 0}), "arrays: column vz without a coordinate z");
+  refused(with("rho", {3}), "arrays: column rho has 1 values, column m 2 (one per particle)");
+  refused(with("T", {1, 2}), "arrays: column 'T' is not one of x, y, z, vx");
+  std::map<std::string, std::vector<double>> empty = {{"x", {}}, {"vx", {}}};
+  refused(empty, "arrays: the columns hold no particle");
 }
 
 }  // namespace

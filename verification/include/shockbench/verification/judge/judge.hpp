@@ -65,6 +65,11 @@ struct JudgeResult {
 JudgeResult judge_snapshots(const CaseLibrary& library, const JudgeRequest& request,
                             const std::vector<Gate>* gates);
 
+// What judge_snapshots does once the files are read, on tables already in memory (another
+// program's arrays, table_from_columns), in order; request.snapshots and format are not used.
+JudgeResult judge_tables(const CaseLibrary& library, const JudgeRequest& request,
+                         std::vector<ParticleTable> tables, const std::vector<Gate>* gates);
+
 // The screen summary: per snapshot its reading, norms and metrics; the fits.
 std::string judge_summary(const JudgeResult& result);
 

@@ -12,9 +12,11 @@
 // Each reader throws ParameterError with one line naming the file and what is wrong with it.
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <shockbench/verification/snapshots/particle_table.hpp>
 
@@ -34,5 +36,11 @@ SnapshotFormat detect_snapshot_format(const std::filesystem::path& file);
 // the caller asks for where a layout does not store one.
 ParticleTable read_particle_table(const std::filesystem::path& file,
                                   std::optional<SnapshotFormat> format, int dim = 0);
+
+// Columns already in memory (another program's arrays), named and checked as the columns format
+// names and checks them: the dimension from x, y, z, each coordinate with its velocity, one value
+// per particle in every column. `name` stands for the file in the table and in messages.
+ParticleTable table_from_columns(const std::string& name,
+                                 const std::map<std::string, std::vector<double>>& columns);
 
 }  // namespace shockbench::verification
