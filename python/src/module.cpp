@@ -1,8 +1,7 @@
 // The `shockbench` Python module: the exact solutions of shockbench_reference as functions that
 // return dicts with the keys of `shockbench reference ... --format json`, the samples as numpy
-// arrays of the shape of the positions given.
+// arrays of the shape of the positions given; and judge (judge.cpp).
 
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -11,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "arguments.hpp"
+#include "judge.hpp"
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -25,55 +26,9 @@ namespace ref = shockbench::reference;
 
 namespace {
 
-// forcecast: lists, integers and strided arrays are accepted and read as contiguous doubles.
-using Positions = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-// The shortest text that reads back as the same double, so a message quotes what was given.
-std::string number(double value) {
-  char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
-  return std::string(buffer, end);
-}
-
-// One argument check of one function: the ValueError names both, the value and what is allowed.
-struct Checker {
-  const char* function;
-
-  [[noreturn]] void fail(const std::string& name, const std::string& value,
-                         const std::string& allowed) const {
-    throw py::value_error(std::string("shockbench.") + function + ": " + name + " = " + value
-                          + " is out of range (allowed: " + allowed + ")");
-  }
-  void require(bool ok, const std::string& name, double value, const std::string& allowed) const {
-    if (!ok) fail(name, number(value), allowed);
-  }
-  void gamma(double g) const { require(std::isfinite(g) && g > 1.0, "gamma", g, "finite, > 1"); }
-  void positive(const char* name, double v) const {
-    require(std::isfinite(v) && v > 0.0, name, v, "finite, > 0");
-  }
-  void time(double t, bool zero_allowed) const {
-    require(std::isfinite(t) && (zero_allowed ? t >= 0.0 : t > 0.0), "t", t,
-            zero_allowed ? "finite, >= 0" : "finite, > 0");
-  }
-  ref::Geometry geometry(const std::string& name) const {
-    if (name == "planar") return ref::Geometry::planar;
-    if (name == "cylindrical") return ref::Geometry::cylindrical;
-    if (name == "spherical") return ref::Geometry::spherical;
-    fail("geometry", "'" + name + "'", "'planar', 'cylindrical', 'spherical'");
-  }
-  // Every position of a sample array, by index, so that a bad one is found in a large array.
-  void positions(const Positions& xs, const char* name, bool radial) const {
-    const double* data = xs.data();
-    for (py::ssize_t i = 0; i < xs.size(); ++i) {
-      const double v = data[i];
-      const bool ok = radial ? std::isfinite(v) && v >= 0.0 : !std::isnan(v);
-      if (!ok) {
-        fail(std::string(name) + ".flat[" + std::to_string(i) + "]", number(v),
-             radial ? "finite, >= 0" : "not NaN");
-      }
-    }
-  }
-};
+using shockbench::python::Checker;
+using shockbench::python::number;
+using shockbench::python::Positions;
 
 // A new float64 array of the shape of `like`.
 py::array_t<double> array_like(const Positions& like) {
@@ -248,10 +203,11 @@ py::dict noh(const std::string& geometry, double gamma, double t, const Position
 
 PYBIND11_MODULE(shockbench, m) {
   m.doc() =
-      "ShockBench's exact solutions (Riemann, oblique shock, Sedov-Taylor, Noh). Each function "
-      "returns a dict with the keys of `shockbench reference ... --format json`; 'samples' holds "
-      "numpy arrays of the shape of the positions given. Bad arguments raise ValueError naming "
-      "the argument and the allowed range.";
+      "ShockBench's exact solutions (Riemann, oblique shock, Sedov-Taylor, Noh) and its judge. "
+      "Each solution returns a dict with the keys of `shockbench reference ... --format json`; "
+      "'samples' holds numpy arrays of the shape of the positions given. judge returns the rows "
+      "of `shockbench judge`'s errors.json and its metrics. Bad arguments raise ValueError naming "
+      "the argument and the allowed range; a bad snapshot, the program's one-line message.";
   m.attr("__version__") = SHOCKBENCH_VERSION;
   m.def("riemann", &riemann, py::kw_only(), py::arg("gamma"), py::arg("left"), py::arg("right"),
         py::arg("x0"), py::arg("t"), py::arg("x"),
@@ -273,4 +229,5 @@ PYBIND11_MODULE(shockbench, m) {
         py::arg("r"), py::arg("rho0") = 1.0, py::arg("u0") = -1.0,
         "Noh implosion of a cold gas (Noh 1987); u0 is the inflow's radial velocity (< 0). Keys: "
         "r_shock, rho_shock, samples (r, rho, u, p, e).");
+  shockbench::python::define_judge(m);
 }
