@@ -2,7 +2,8 @@
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=<ShockBench prefix> && cmake --build build &&
 #   ctest --test-dir build
 # It samples the exact Sod solution with ShockBench::reference, writes it as particles into a
-# snapshot with ShockBench::solver, and its test reads the snapshot back and compares.
+# snapshot with ShockBench::solver, and its tests read the snapshot back and compare, and gate it
+# by the installed `shockbench judge`.
 cmake_minimum_required(VERSION 3.25)
 project(ShockBenchExternalExample LANGUAGES C CXX) # C: ShockBench's Config finds HDF5, which probes with it
 
@@ -32,6 +33,12 @@ add_test(NAME sod.snapshot_matches_exact_solution COMMAND check_sod_snapshot ${s
 set_tests_properties(sod.snapshot_matches_exact_solution PROPERTIES FIXTURES_REQUIRED sod_snapshot)
 
 # ---- Gate by `shockbench judge` -------------------------------------------------------------
-# Comes with the judge command (issue 20, items 1-2): a test here will run
-# ShockBench::shockbench judge on ${snapshot} (FIXTURES_REQUIRED sod_snapshot) and pass or fail
-# on its verdict. Nothing stands in for it until then.
+# The installed program judges the snapshot against ShockBench's exact Sod solution and holds it
+# to this project's bounds (SOD_GATES, in the format of ShockBench's verification/gates.yaml): a
+# failing gate fails the test (exit status 1), and so does bad input (2).
+set(SOD_GATES ${CMAKE_CURRENT_SOURCE_DIR}/sod_gates.yaml CACHE FILEPATH
+    "The gates shockbench judge holds the Sod snapshot to")
+add_test(NAME sod.judge_gates
+         COMMAND ShockBench::shockbench judge ${snapshot} --case sod --gates ${SOD_GATES}
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/judge)
+set_tests_properties(sod.judge_gates PROPERTIES FIXTURES_REQUIRED sod_snapshot)
