@@ -146,13 +146,6 @@ Columns columns_of(const Checker& check, const Arrays& a, int dim) {
   return out;
 }
 
-bool sets_key(const std::vector<std::string>& sets, const std::string& key) {
-  for (const auto& s : sets) {
-    if (s.compare(0, key.size() + 1, key + "=") == 0) return true;
-  }
-  return false;
-}
-
 py::dict result(const sv::JudgeResult& r, bool from_file) {
   const sv::JudgedSnapshot& s = r.snapshots.front();
   py::dict out;
@@ -186,11 +179,7 @@ py::dict judge(const std::optional<std::filesystem::path>& path, const std::stri
                  "p or u, time");
     if (format != "auto")
       check.fail("format", "'" + format + "'", "'auto' with arrays, whose layout it cannot name");
-    if (a.time) {
-      check.positive("time", *a.time);
-    } else if (!sets_key(sets, "Snapshot:time")) {
-      check.fail("time", "None", "the arrays' time, finite, > 0 (or sets=['Snapshot:time=T'])");
-    }
+    if (a.time) check.positive("time", *a.time);
     if (a.gamma) check.gamma(*a.gamma);
     if (a.variant && a.variant->empty()) check.fail("variant", "''", "a name");
   }

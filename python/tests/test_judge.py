@@ -253,7 +253,7 @@ class BadInput(Fixtures):
         refused("arrays: column rho has 44 values, column h 45", rho=p["rho"][1:])
         refused("arrays: adiabatic index 1.66667 (the gamma argument) differs from case sod's",
                 gamma=5 / 3)
-        refused("time = None", "sets=['Snapshot:time=T']", time=None)
+        refused("arrays: holds no time (give --set Snapshot:time=T)", time=None)
         refused("time = -1", "> 0", time=-1)
         refused("arrays: has no masses", m=None)
         refused("arrays: has neither pressure nor internal energy", p=None, u=None)

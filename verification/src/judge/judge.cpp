@@ -308,20 +308,9 @@ void check_request(const CaseLibrary& library, const JudgeRequest& request, std:
   (void)library.case_parameters(request.case_name);  // an unknown case before any file is read
 }
 
-}  // namespace
-
-JudgeResult judge_snapshots(const CaseLibrary& library, const JudgeRequest& request,
-                            const std::vector<Gate>* gates) {
-  check_request(library, request, request.snapshots.size());
-  std::vector<ParticleTable> tables;
-  for (const auto& file : request.snapshots)
-    tables.push_back(read_particle_table(file, request.format, request.dim));
-  return judge_tables(library, request, std::move(tables), gates);
-}
-
-JudgeResult judge_tables(const CaseLibrary& library, const JudgeRequest& request,
-                         std::vector<ParticleTable> tables, const std::vector<Gate>* gates) {
-  check_request(library, request, tables.size());
+// judge_tables once the request is checked.
+JudgeResult judge_checked(const CaseLibrary& library, const JudgeRequest& request,
+                          std::vector<ParticleTable>& tables, const std::vector<Gate>* gates) {
   JudgeResult r;
   r.case_name = request.case_name;
   r.dim = common_dimension(library, request, tables);
@@ -335,6 +324,23 @@ JudgeResult judge_tables(const CaseLibrary& library, const JudgeRequest& request
   r.fits = fit_suite(r.plan, r.outcomes);
   if (gates) judge_gates(r, *gates);
   return r;
+}
+
+}  // namespace
+
+JudgeResult judge_snapshots(const CaseLibrary& library, const JudgeRequest& request,
+                            const std::vector<Gate>* gates) {
+  check_request(library, request, request.snapshots.size());
+  std::vector<ParticleTable> tables;
+  for (const auto& file : request.snapshots)
+    tables.push_back(read_particle_table(file, request.format, request.dim));
+  return judge_checked(library, request, tables, gates);
+}
+
+JudgeResult judge_tables(const CaseLibrary& library, const JudgeRequest& request,
+                         std::vector<ParticleTable> tables, const std::vector<Gate>* gates) {
+  check_request(library, request, tables.size());
+  return judge_checked(library, request, tables, gates);
 }
 
 std::string judge_summary(const JudgeResult& r) {
