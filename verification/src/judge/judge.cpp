@@ -66,6 +66,11 @@ std::string unique_folder(const std::string& base, const std::vector<JudgedSnaps
   }
 }
 
+// What judge assumed of the file's units, or null when they are 1 (or the layout has none).
+nlohmann::json units_json(const ParticleTable& t) {
+  return t.units.empty() ? nlohmann::json(nullptr) : nlohmann::json(t.units);
+}
+
 nlohmann::json run_description(const JudgedSnapshot& s, const CaseSettings& settings) {
   nlohmann::json notes = s.table.notes;
   return {{"case", settings.case_name},
@@ -81,6 +86,7 @@ nlohmann::json run_description(const JudgedSnapshot& s, const CaseSettings& sett
           {"snapshot", s.table.file.string()},
           {"format", std::string(to_string(s.table.format))},
           {"notes", notes},
+          {"units", units_json(s.table)},
           {"overrides", s.run.request.overrides},
           {"judged_by", "shockbench judge"},
           {"git_commit", git_commit()},
@@ -290,21 +296,21 @@ void write_report_snapshot(const JudgedSnapshot& s, const fs::path& folder) {
   write_reference(s.sampled, *s.exact, s.time, file);
 }
 
-}  // namespace
-
-JudgeResult judge_snapshots(const CaseLibrary& library, const JudgeRequest& request,
-                            const std::vector<Gate>* gates) {
-  if (request.snapshots.empty()) throw ParameterError("SNAPSHOT: at least one file is required");
+// The request's own checks, before any file is read: `count` snapshots or tables.
+void check_request(const CaseLibrary& library, const JudgeRequest& request, std::size_t count) {
+  if (count == 0) throw ParameterError("SNAPSHOT: at least one file is required");
   if (request.case_name.empty())
     throw ParameterError("--case: required (the case whose exact solution judges the snapshots)");
-  if (!request.resolutions.empty() && request.resolutions.size() != request.snapshots.size())
+  if (!request.resolutions.empty() && request.resolutions.size() != count)
     throw ParameterError("--resolution: " + std::to_string(request.resolutions.size())
-                         + " labels for " + std::to_string(request.snapshots.size())
+                         + " labels for " + std::to_string(count)
                          + " snapshots (one per snapshot, in order)");
   (void)library.case_parameters(request.case_name);  // an unknown case before any file is read
-  std::vector<ParticleTable> tables;
-  for (const auto& file : request.snapshots)
-    tables.push_back(read_particle_table(file, request.format, request.dim));
+}
+
+// judge_tables once the request is checked.
+JudgeResult judge_checked(const CaseLibrary& library, const JudgeRequest& request,
+                          std::vector<ParticleTable>& tables, const std::vector<Gate>* gates) {
   JudgeResult r;
   r.case_name = request.case_name;
   r.dim = common_dimension(library, request, tables);
@@ -320,6 +326,23 @@ JudgeResult judge_snapshots(const CaseLibrary& library, const JudgeRequest& requ
   return r;
 }
 
+}  // namespace
+
+JudgeResult judge_snapshots(const CaseLibrary& library, const JudgeRequest& request,
+                            const std::vector<Gate>* gates) {
+  check_request(library, request, request.snapshots.size());
+  std::vector<ParticleTable> tables;
+  for (const auto& file : request.snapshots)
+    tables.push_back(read_particle_table(file, request.format, request.dim));
+  return judge_checked(library, request, tables, gates);
+}
+
+JudgeResult judge_tables(const CaseLibrary& library, const JudgeRequest& request,
+                         std::vector<ParticleTable> tables, const std::vector<Gate>* gates) {
+  check_request(library, request, tables.size());
+  return judge_checked(library, request, tables, gates);
+}
+
 std::string judge_summary(const JudgeResult& r) {
   std::string out;
   char line[512];
@@ -333,6 +356,7 @@ std::string judge_summary(const JudgeResult& r) {
                   s.table.size(), s.time, s.gamma, s.run.request.resolution, s.run.folder.c_str());
     out += line;
     for (const auto& note : s.table.notes) out += "  note: " + note + "\n";
+    if (!s.table.units.empty()) out += "  units: " + s.table.units + "\n";
     std::snprintf(line, sizeof line, "  %-5s %-9s %-9s %12s %12s %12s   mask\n", "field",
                   "weighting", "profile", "L1", "L2", "Linf");
     out += line;
@@ -379,6 +403,7 @@ void write_judgement(const JudgeResult& r, const fs::path& out, const std::strin
                        {"folder", "runs/" + s.run.folder},
                        {"resolution", s.run.request.resolution},
                        {"time", s.time},
+                       {"units", units_json(s.table)},
                        {"metrics", s.outcome.metrics}});
   }
   fs::create_directories(out / "runs");
