@@ -77,6 +77,11 @@ foreach(target IN ITEMS verification_unit_tests verification_accuracy_tests
                                SHOCKBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
 endforeach()
+# Slow gates with `ranks: K` make their runs under mpiexec (tests/support/gate_test.hpp).
+if(SHOCKBENCH_MPI AND TARGET verification_slow_tests)
+  target_compile_definitions(verification_slow_tests PRIVATE
+                             SHOCKBENCH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 
 # The decomposed runs against the serial one (app/tests/*_mpi.cpp): the tests start mpiexec
 # themselves, so the executable is an ordinary one with label mpi.

@@ -70,10 +70,15 @@ void print_event(const sv::RunEvent& e) {
   const auto& o = *e.outcome;
   std::string status = e.reused ? "kept" : (o.ok ? "ok" : "FAILED");
   char line[512];
-  char rank[24] = "";
-  if (e.rank >= 0) std::snprintf(rank, sizeof rank, "rank %d ", e.rank);
-  std::snprintf(line, sizeof line, "%s[%3zu/%zu] %-36s %-6s %8s   elapsed %s%s%s\n", rank, e.done,
-                e.total, e.run->folder.c_str(), status.c_str(),
+  // Under MPI a rank counts its own runs: "rank 1 [  3]"; a serial suite counts "[  3/45]".
+  char count[48];
+  if (e.rank >= 0) {
+    std::snprintf(count, sizeof count, "rank %d [%3zu]", e.rank, e.done);
+  } else {
+    std::snprintf(count, sizeof count, "[%3zu/%zu]", e.done, e.total);
+  }
+  std::snprintf(line, sizeof line, "%s %-36s %-6s %8s   elapsed %s%s%s\n", count,
+                e.run->folder.c_str(), status.c_str(),
                 duration_text(o.run.value("wall_s", 0.0)).c_str(),
                 duration_text(e.elapsed_s).c_str(), e.eta_s > 0 ? ", left ~" : "",
                 e.eta_s > 0 ? duration_text(e.eta_s).c_str() : "");

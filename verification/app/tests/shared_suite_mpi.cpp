@@ -73,9 +73,12 @@ TEST(SharedSuite, ResultsOnThreeRanksEqualTheSerialSuiteAndResumeOnTwo) {
   const fs::path shared = root / "shared";
   ASSERT_EQ(mpi_shockbench(3, suite + shared.string(), root / "err"), 0)
       << read_whole(root / "err");
+  // The runs were shared: more than one rank ran some (which ones is first come, first served).
   const std::string progress = read_whole(root / "err");
+  int ranks_that_ran = 0;
   for (const char* rank : {"rank 0 [", "rank 1 [", "rank 2 ["})
-    EXPECT_NE(progress.find(rank), std::string::npos) << rank << " ran nothing:\n" << progress;
+    ranks_that_ran += progress.find(rank) != std::string::npos ? 1 : 0;
+  EXPECT_GE(ranks_that_ran, 2) << progress;
   EXPECT_EQ(differences(root / "serial" / "results.json", shared / "results.json"),
             std::vector<std::string>{});
   EXPECT_FALSE(fs::exists(shared / "runs" / ".partial"));

@@ -17,12 +17,12 @@ const std::vector<std::string> kQuantities = {"norm",         "order",      "met
                                               "conservation", "norm_ratio", "metric_ratio"};
 
 // Every key a gate may have; any other is a misspelling and an error.
-constexpr std::array<const char*, 22> kGateKeys = {
+constexpr std::array<const char*, 23> kGateKeys = {
     "id",         "case",     "dim",      "variant",   "ladder",
     "resolution", "quantity", "field",    "norm",      "weighting",
     "profile",    "metric",   "absolute", "ratio_dim", "ratio_resolution",
     "set",        "max",      "min",      "reason",    "measured",
-    "commit",     "label"};
+    "commit",     "label",    "ranks"};
 
 std::string describe_resolutions(const std::vector<double>& rs) {
   std::string out;
@@ -121,6 +121,15 @@ std::vector<Gate> parse_gates(const std::string& text, const std::string& source
                                + "' is unknown (allowed: accuracy, slow)");
         }
         g.slow = label == "slow";
+      }
+      if (node["ranks"]) {
+        g.ranks = node["ranks"].as<int>();
+        if (g.ranks < 1 || g.ranks > 4096)
+          throw ParameterError(where + ": ranks " + std::to_string(g.ranks)
+                               + " is out of range (allowed: 1 to 4096)");
+        if (g.ranks > 1 && !g.slow)
+          throw ParameterError(where + ": ranks " + std::to_string(g.ranks)
+                               + " needs label: slow (only slow gates run under mpiexec)");
       }
     } catch (const YAML::Exception& e) {
       throw ParameterError(where + ": " + e.what());

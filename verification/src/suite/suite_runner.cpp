@@ -7,6 +7,9 @@
 #include <sstream>
 #include <thread>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/verification/config/number_text.hpp>
 #include <shockbench/verification/run/run_cache.hpp>
@@ -52,6 +55,17 @@ void write_crash_record(const fs::path& folder, const PlannedRun& r, int status)
                         {"particles", 0},
                         {"steps", 0}};
   solver::write_file_atomically(folder / "run.json", run.dump(1) + "\n");
+}
+
+// Under MPI the ranks take the runs in one order, costliest first, each the next one no rank has
+// claimed: a claim is a file made with O_EXCL in a folder of this suite's launch, atomic on a
+// local or shared file system, so the ranks balance themselves without a message.
+bool claim(const fs::path& claims, std::size_t index) {
+  const std::string file = (claims / std::to_string(index)).string();
+  const int fd = ::open(file.c_str(), O_CREAT | O_EXCL | O_WRONLY, 0644);
+  if (fd < 0) return false;
+  ::close(fd);
+  return true;
 }
 
 RunOutcome execute(const PlannedRun& r, const SuiteRunOptions& o, int threads) {
@@ -105,23 +119,6 @@ RunOutcome execute(const PlannedRun& r, const SuiteRunOptions& o, int threads) {
 
 }  // namespace
 
-std::vector<int> assign_runs(const SuitePlan& plan, int ranks) {
-  const std::size_t n = plan.runs.size();
-  std::vector<std::size_t> order(n);
-  for (std::size_t i = 0; i < n; ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return run_cost(plan.runs[a]) > run_cost(plan.runs[b]);
-  });
-  std::vector<int> rank_of(n, 0);
-  std::vector<double> load(std::max(ranks, 1), 0.0);
-  for (const std::size_t i : order) {
-    const auto least = std::min_element(load.begin(), load.end());
-    rank_of[i] = static_cast<int>(least - load.begin());
-    *least += run_cost(plan.runs[i]);
-  }
-  return rank_of;
-}
-
 std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& plan,
                                   const SuiteRunOptions& options,
                                   const std::function<void(const RunEvent&)>& on_event) {
@@ -129,17 +126,25 @@ std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& p
   std::vector<RunOutcome> outcomes(n);
   const bool shared = options.comm != nullptr && options.comm->parallel();
   const int rank = shared ? options.comm->rank() : 0;
-  const std::vector<int> rank_of = assign_runs(plan, shared ? options.comm->size() : 1);
-  std::size_t mine = 0;
-  for (const int r : rank_of) mine += r == rank ? 1 : 0;
   fs::create_directories(options.out / "runs");
+  fs::path claims;
+  if (shared) {
+    // A folder of this launch's own: a killed suite's claims must not hold runs back.
+    std::string name;
+    if (options.comm->root()) {
+      name = "claims-" + std::to_string(::getpid()) + "-"
+             + std::to_string(std::chrono::system_clock::now().time_since_epoch().count());
+      fs::create_directories(options.out / "runs" / ".partial" / name);
+    }
+    claims = options.out / "runs" / ".partial" / options.comm->broadcast(name, 0);
+  }
+  std::vector<char> ran_here(n, 0);  // char, not bool: the job threads write their own entries
   const int cores = std::max(1u, std::thread::hardware_concurrency());
   const int jobs = std::max(1, std::min<int>(options.jobs, int(std::max<std::size_t>(n, 1))));
   const int threads = std::max(1, (options.threads > 0 ? options.threads : cores) / jobs);
 
   double total_cost = 0.0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (rank_of[i] == rank) total_cost += run_cost(plan.runs[i]);
+  for (const auto& r : plan.runs) total_cost += run_cost(r);
   const auto start = std::chrono::steady_clock::now();
   std::mutex mutex;
   std::size_t done = 0;
@@ -152,23 +157,22 @@ std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& p
     RunEvent e;
     e.index = i;
     e.done = done;
-    e.total = mine;
+    e.total = shared ? 0 : n;  // a rank does not know how many runs the others take
     e.rank = shared ? rank : -1;
     e.run = &plan.runs[i];
     e.outcome = &outcomes[i];
     e.reused = reused;
     e.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (executed_cost > 0 && done < mine)
+    if (!shared && executed_cost > 0 && done < n)
       e.eta_s = e.elapsed_s / executed_cost * (total_cost - done_cost);
-    if (done == mine) e.eta_s = 0.0;
+    if (!shared && done == n) e.eta_s = 0.0;
     if (on_event) on_event(e);
   };
 
   // The longest runs first (by estimated cost): with several jobs the suite then ends soon after
   // its longest run instead of waiting for one started last.
-  std::vector<std::size_t> order;
-  for (std::size_t i = 0; i < n; ++i)
-    if (rank_of[i] == rank) order.push_back(i);
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return run_cost(plan.runs[a]) > run_cost(plan.runs[b]);
   });
@@ -176,6 +180,8 @@ std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& p
   auto worker = [&] {
     for (std::size_t k = next++; k < order.size(); k = next++) {
       const std::size_t i = order[k];
+      if (shared && !claim(claims, i)) continue;
+      ran_here[i] = 1;
       const PlannedRun& r = plan.runs[i];
       const fs::path folder = options.out / "runs" / r.folder;
       bool reused = false;
@@ -203,7 +209,7 @@ std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& p
     if (!options.comm->root()) return outcomes;
     // The other ranks' runs, as they left them in their folders.
     for (std::size_t i = 0; i < n; ++i) {
-      if (rank_of[i] == rank) continue;
+      if (ran_here[i]) continue;
       const fs::path folder = options.out / "runs" / plan.runs[i].folder;
       try {
         outcomes[i] = read_run_folder(folder);

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -149,6 +150,25 @@ TEST(Gates, ALabelPutsAGateInTheSlowSetAndAnUnknownLabelIsRefused) {
     ADD_FAILURE() << "an unknown label was accepted";
   } catch (const ParameterError& e) {
     EXPECT_NE(std::string(e.what()).find("label 'nightly'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Gates, RanksAreForSlowGatesOnlyAndWithinRange) {
+  const std::string base =
+      "- id: g5\n  case: sedov\n  dim: 3\n  resolution: 1\n  quantity: norm\n"
+      "  max: 1\n  reason: r\n";
+  EXPECT_EQ(parse_gates(base, "gates.yaml").front().ranks, 1);
+  EXPECT_EQ(parse_gates(base + "  label: slow\n  ranks: 2\n", "gates.yaml").front().ranks, 2);
+  for (const auto& [extra, words] : std::vector<std::pair<std::string, std::string>>{
+           {"  ranks: 2\n", "needs label: slow"},
+           {"  label: slow\n  ranks: 0\n", "ranks 0 is out of range (allowed: 1 to 4096)"},
+           {"  label: slow\n  ranks: 5000\n", "ranks 5000 is out of range"}}) {
+    try {
+      parse_gates(base + extra, "gates.yaml");
+      ADD_FAILURE() << "accepted: " << extra;
+    } catch (const ParameterError& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
   }
 }
 

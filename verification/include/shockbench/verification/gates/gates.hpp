@@ -47,6 +47,9 @@ struct Gate {
   // `label: slow`: the gate's runs take minutes, so its ctest test carries the slow label
   // (not run by CI) instead of accuracy.
   bool slow = false;
+  // `ranks: K` (slow gates only): its ctest test makes the run under `mpiexec -n K`, decomposed;
+  // a suite makes it as any other run (the same answer, docs/architecture.md "MPI").
+  int ranks = 1;
 };
 
 struct GateResult {

@@ -25,14 +25,14 @@ struct SuiteRunOptions {
   int threads = 0;                                // threads in all (0: the machine's cores)
   bool resume = false;    // keep finished runs with the same configuration hash
   bool snapshots = true;  // every snapshot, or only the final one
-  // Under MPI, the ranks that share the suite: each runs its share of the runs (the costliest
-  // first, to the rank with the least work so far), and rank 0 gathers every outcome.
+  // Under MPI, the ranks that share the suite: each takes the next run no rank has taken yet, the
+  // costliest first, and rank 0 gathers every outcome.
   const solver::Communicator* comm = nullptr;
 };
 
 // How one run ended, for progress lines.
 struct RunEvent {
-  std::size_t index = 0, done = 0, total = 0;  // done and total count this rank's runs
+  std::size_t index = 0, done = 0, total = 0;  // total is 0 under MPI: done counts this rank's
   int rank = -1;                               // the rank that ran it, when the suite is shared
   const PlannedRun* run = nullptr;
   const RunOutcome* outcome = nullptr;
@@ -40,10 +40,6 @@ struct RunEvent {
   double elapsed_s = 0.0;  // since the suite started
   double eta_s = -1.0;     // estimate of the time left; < 0 when unknown
 };
-
-// Which rank runs each run: the runs by falling cost, each to the rank with the least estimated
-// work so far (the lowest such rank on a tie); the same on every rank.
-std::vector<int> assign_runs(const SuitePlan& plan, int ranks);
 
 // Runs (or reuses) every run of the plan, the costliest first; the outcomes are in plan order
 // (on rank 0 all of them; on another rank its own, the rest left empty).
