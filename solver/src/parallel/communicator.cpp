@@ -1,8 +1,10 @@
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 
 #include <shockbench/solver/parallel/communicator.hpp>
 
@@ -24,6 +26,27 @@ Communicator& world_instance() {
 #if SHOCKBENCH_HAVE_MPI
 void check(int code, const char* what) {
   if (code != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
+}
+
+// The header keeps mpi.h out: the communicator travels as an integer wide enough for either
+// kind of MPI_Comm (a pointer in Open MPI, an int in MPICH). 0 stands for MPI_COMM_WORLD.
+template <typename Comm = MPI_Comm>
+Comm mpi(std::uintptr_t handle) {
+  if (handle == 0) return MPI_COMM_WORLD;
+  if constexpr (std::is_pointer_v<Comm>) {
+    return reinterpret_cast<Comm>(handle);
+  } else {
+    return static_cast<Comm>(handle);
+  }
+}
+
+template <typename Comm = MPI_Comm>
+std::uintptr_t handle_of(Comm comm) {
+  if constexpr (std::is_pointer_v<Comm>) {
+    return reinterpret_cast<std::uintptr_t>(comm);
+  } else {
+    return static_cast<std::uintptr_t>(comm);
+  }
 }
 #endif
 
@@ -88,8 +111,7 @@ std::vector<std::vector<double>> Communicator::all_gather(std::span<const double
 #if SHOCKBENCH_HAVE_MPI
   const int mine = static_cast<int>(values.size());
   std::vector<int> counts(size_), offsets(size_);
-  check(MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD),
-        "MPI_Allgather");
+  check(MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, mpi(handle_)), "MPI_Allgather");
   int total = 0;
   for (int r = 0; r < size_; ++r) {
     offsets[r] = total;
@@ -97,7 +119,7 @@ std::vector<std::vector<double>> Communicator::all_gather(std::span<const double
   }
   std::vector<double> all(static_cast<std::size_t>(total));
   check(MPI_Allgatherv(values.data(), mine, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
-                       MPI_DOUBLE, MPI_COMM_WORLD),
+                       MPI_DOUBLE, mpi(handle_)),
         "MPI_Allgatherv");
   for (int r = 0; r < size_; ++r)
     out[r].assign(all.begin() + offsets[r], all.begin() + offsets[r] + counts[r]);
@@ -112,8 +134,7 @@ std::vector<std::vector<double>> Communicator::gather(std::span<const double> va
 #if SHOCKBENCH_HAVE_MPI
   const int mine = static_cast<int>(values.size());
   std::vector<int> counts(size_), offsets(size_);
-  check(MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, root, MPI_COMM_WORLD),
-        "MPI_Gather");
+  check(MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, root, mpi(handle_)), "MPI_Gather");
   int total = 0;
   for (int r = 0; r < size_; ++r) {
     offsets[r] = total;
@@ -121,7 +142,7 @@ std::vector<std::vector<double>> Communicator::gather(std::span<const double> va
   }
   std::vector<double> all(rank_ == root ? static_cast<std::size_t>(total) : 0);
   check(MPI_Gatherv(values.data(), mine, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
-                    MPI_DOUBLE, root, MPI_COMM_WORLD),
+                    MPI_DOUBLE, root, mpi(handle_)),
         "MPI_Gatherv");
   if (rank_ == root) {
     out.resize(size_);
@@ -151,7 +172,7 @@ std::int64_t Communicator::sum(std::int64_t value) const {
   if (size_ == 1) return value;
   std::int64_t total = value;
 #if SHOCKBENCH_HAVE_MPI
-  check(MPI_Allreduce(&value, &total, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
+  check(MPI_Allreduce(&value, &total, 1, MPI_INT64_T, MPI_SUM, mpi(handle_)), "MPI_Allreduce");
 #endif
   return total;
 }
@@ -160,7 +181,7 @@ void Communicator::sum(std::span<std::int64_t> values) const {
   if (size_ == 1 || values.empty()) return;
 #if SHOCKBENCH_HAVE_MPI
   check(MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_INT64_T,
-                      MPI_SUM, MPI_COMM_WORLD),
+                      MPI_SUM, mpi(handle_)),
         "MPI_Allreduce");
 #endif
 }
@@ -176,7 +197,7 @@ double Communicator::extreme(double value, [[maybe_unused]] bool largest) const 
   double out = value;
 #if SHOCKBENCH_HAVE_MPI
   if (size_ > 1)
-    check(MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, largest ? MPI_MAX : MPI_MIN, MPI_COMM_WORLD),
+    check(MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, largest ? MPI_MAX : MPI_MIN, mpi(handle_)),
           "MPI_Allreduce");
 #endif
   return out;
@@ -187,7 +208,7 @@ void Communicator::max(std::span<double> values) const {
 #if SHOCKBENCH_HAVE_MPI
   // The largest value is exact: the reduction's order cannot change it.
   check(MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE,
-                      MPI_MAX, MPI_COMM_WORLD),
+                      MPI_MAX, mpi(handle_)),
         "MPI_Allreduce");
 #endif
 }
@@ -196,7 +217,7 @@ bool Communicator::any(bool value) const {
   if (size_ == 1) return value;
   int in = value ? 1 : 0, out = in;
 #if SHOCKBENCH_HAVE_MPI
-  check(MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD), "MPI_Allreduce");
+  check(MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, mpi(handle_)), "MPI_Allreduce");
 #endif
   return out != 0;
 }
@@ -221,9 +242,8 @@ void Communicator::all_to_all(std::span<const double> send, std::span<const int>
   }
   if (static_cast<std::size_t>(send_total) != send.size())
     throw std::invalid_argument("all_to_all: the send counts do not add up to the buffer");
-  check(
-      MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, MPI_COMM_WORLD),
-      "MPI_Alltoall");
+  check(MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, mpi(handle_)),
+        "MPI_Alltoall");
   int recv_total = 0;
   for (int r = 0; r < size_; ++r) {
     recv_offsets[r] = recv_total;
@@ -231,7 +251,7 @@ void Communicator::all_to_all(std::span<const double> send, std::span<const int>
   }
   recv.resize(static_cast<std::size_t>(recv_total));
   check(MPI_Alltoallv(send.data(), send_counts.data(), send_offsets.data(), MPI_DOUBLE, recv.data(),
-                      recv_counts.data(), recv_offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD),
+                      recv_counts.data(), recv_offsets.data(), MPI_DOUBLE, mpi(handle_)),
         "MPI_Alltoallv");
 #endif
 }
@@ -241,17 +261,16 @@ std::string Communicator::broadcast(const std::string& text, [[maybe_unused]] in
   std::string out = text;
 #if SHOCKBENCH_HAVE_MPI
   long long length = static_cast<long long>(text.size());
-  check(MPI_Bcast(&length, 1, MPI_LONG_LONG, root, MPI_COMM_WORLD), "MPI_Bcast");
+  check(MPI_Bcast(&length, 1, MPI_LONG_LONG, root, mpi(handle_)), "MPI_Bcast");
   out.resize(static_cast<std::size_t>(length));
-  check(MPI_Bcast(out.data(), static_cast<int>(length), MPI_CHAR, root, MPI_COMM_WORLD),
-        "MPI_Bcast");
+  check(MPI_Bcast(out.data(), static_cast<int>(length), MPI_CHAR, root, mpi(handle_)), "MPI_Bcast");
 #endif
   return out;
 }
 
 void Communicator::barrier() const {
 #if SHOCKBENCH_HAVE_MPI
-  if (size_ > 1) MPI_Barrier(MPI_COMM_WORLD);
+  if (size_ > 1) MPI_Barrier(mpi(handle_));
 #endif
 }
 
@@ -259,7 +278,7 @@ void Communicator::wait_for_all() const {
 #if SHOCKBENCH_HAVE_MPI
   if (size_ == 1) return;
   MPI_Request request;
-  check(MPI_Ibarrier(MPI_COMM_WORLD, &request), "MPI_Ibarrier");
+  check(MPI_Ibarrier(mpi(handle_), &request), "MPI_Ibarrier");
   for (int done = 0;;) {
     check(MPI_Test(&request, &done, MPI_STATUS_IGNORE), "MPI_Test");
     if (done) return;
@@ -268,12 +287,25 @@ void Communicator::wait_for_all() const {
 #endif
 }
 
+Communicator Communicator::split([[maybe_unused]] int color) const {
+  Communicator part;
+#if SHOCKBENCH_HAVE_MPI
+  if (size_ == 1) return *this;
+  MPI_Comm comm;
+  check(MPI_Comm_split(mpi(handle_), color, rank_, &comm), "MPI_Comm_split");
+  part.handle_ = handle_of(comm);
+  MPI_Comm_rank(comm, &part.rank_);
+  MPI_Comm_size(comm, &part.size_);
+#endif
+  return part;
+}
+
 int Communicator::ranks_on_node() const {
   int n = 1;
 #if SHOCKBENCH_HAVE_MPI
   if (size_ == 1) return 1;
   MPI_Comm node;
-  check(MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &node),
+  check(MPI_Comm_split_type(mpi(handle_), MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &node),
         "MPI_Comm_split_type");
   MPI_Comm_size(node, &n);
   MPI_Comm_free(&node);

@@ -32,7 +32,7 @@ namespace fs = std::filesystem;
 
 struct SuiteOptions {
   std::string suite = "quick", cases, variants, out, gates;
-  int jobs = 0, threads = 0;
+  int jobs = 0, threads = 0, ranks_per_run = 1;
   bool resume = false, no_report = false, all_snapshots = false, quiet = false;
   bool update_golden = false;
   std::string golden;
@@ -176,6 +176,17 @@ int run_suite_on_rank(const SuiteOptions& o, bool compare) {
           "--variants standard,monaghan92");
     }
     if (o.jobs < 0) throw sv::ParameterError("--jobs: must be >= 1");
+    if (o.ranks_per_run > 1 && !world.parallel())
+      throw sv::ParameterError("--ranks-per-run " + std::to_string(o.ranks_per_run)
+                               + ": needs mpirun (this is one rank; allowed without it: 1)");
+    if (o.ranks_per_run > 1 && world.size() % o.ranks_per_run != 0)
+      throw sv::ParameterError("--ranks-per-run " + std::to_string(o.ranks_per_run)
+                               + ": must divide the " + std::to_string(world.size())
+                               + " ranks mpirun started (allowed: a divisor of the rank count)");
+    if (o.ranks_per_run > 1 && o.jobs > 1)
+      throw sv::ParameterError("--jobs " + std::to_string(o.jobs) + ": with --ranks-per-run "
+                               + std::to_string(o.ranks_per_run)
+                               + " a group makes one run at a time (allowed: 1)");
     if (o.threads < 0) throw sv::ParameterError("--threads: must be >= 1");
   } catch (const std::invalid_argument& e) {
     if (speaks)
@@ -217,6 +228,7 @@ int run_suite_on_rank(const SuiteOptions& o, bool compare) {
   if (world.parallel()) {
     // A rank runs one run at a time with its share of its machine's cores.
     ro.comm = &world;
+    ro.ranks_per_run = o.ranks_per_run;
     ro.jobs = o.jobs > 0 ? o.jobs : 1;
     ro.threads = o.threads > 0 ? o.threads : std::max(1, cores / world.ranks_on_node());
   } else {
@@ -227,10 +239,11 @@ int run_suite_on_rank(const SuiteOptions& o, bool compare) {
   ro.snapshots = o.all_snapshots;
   if (!o.quiet && speaks) {
     if (world.parallel()) {
-      std::fprintf(stderr,
-                   "%s suite: %zu runs, %zu gates, over %d ranks (%d at a time each); "
-                   "results in %s\n",
-                   name.c_str(), plan.runs.size(), plan.gates.size(), world.size(), ro.jobs,
+      std::fprintf(stderr, "%s suite: %zu runs, %zu gates, over %d ranks (%s); results in %s\n",
+                   name.c_str(), plan.runs.size(), plan.gates.size(), world.size(),
+                   o.ranks_per_run > 1
+                       ? ("each run decomposed over " + std::to_string(o.ranks_per_run)).c_str()
+                       : (std::to_string(ro.jobs) + " at a time each").c_str(),
                    out.string().c_str());
     } else {
       std::fprintf(stderr, "%s suite: %zu runs, %zu gates, %d at a time; results in %s\n",
@@ -314,6 +327,10 @@ void add_common_options(CLI::App* cmd, SuiteOptions& o) {
                   "are shared out among them")
       ->check(CLI::Range(1, 4096));
   cmd->add_option("--threads", o.threads, "Threads in all (default: the cores)")
+      ->check(CLI::Range(1, 4096));
+  cmd->add_option("--ranks-per-run", o.ranks_per_run,
+                  "Under mpirun: make each run decomposed over a group of this many ranks "
+                  "(a divisor of the rank count; default 1: each rank makes its own runs)")
       ->check(CLI::Range(1, 4096));
   cmd->add_flag("--resume", o.resume,
                 "Keep runs already in the suite folder whose configuration hash matches: an "

@@ -2,6 +2,8 @@
 // suite's results.json apart from the timings, and --resume keeps finished runs the same way
 // on another rank count.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -19,38 +21,55 @@ namespace fs = std::filesystem;
 using shockbench::testing::read_whole;
 using shockbench::testing::run_shockbench;
 
-// Keys that hold a measured time (they differ between any two runs of the same suite).
+// Keys that hold a measured time (they differ between any two runs of the same suite), and
+// those that describe a decomposition (a decomposed run has them, a serial one does not).
 bool timing_key(const std::string& key) {
   return key == "wall_s" || key == "particle_steps_per_s" || key == "started";
 }
+bool decomposition_key(const std::string& key) {
+  return key == "ranks" || key == "decomposition";
+}
 
-// Every difference between two results.json files outside the timings, as "path: a vs b".
+// Every difference between two results.json files outside the timings, as "path: a vs b";
+// numbers within `relative` of each other are equal (a decomposed run's last bits differ).
 void differences(const nlohmann::json& a, const nlohmann::json& b, const std::string& path,
-                 std::vector<std::string>& out) {
+                 std::vector<std::string>& out, double relative) {
+  if (a.is_number() && b.is_number() && relative > 0) {
+    // Below 1e-14 a value is round-off itself (a momentum balance of 1e-16), equal at any digit.
+    const double x = a.get<double>(), y = b.get<double>();
+    const double scale = std::max(std::abs(x), std::abs(y));
+    if (scale > 1e-14 && std::abs(x - y) > relative * scale)
+      out.push_back(path + ": " + a.dump() + " vs " + b.dump());
+    return;
+  }
   if (a.is_object() && b.is_object()) {
     for (const auto& [key, value] : a.items()) {
-      if (timing_key(key)) continue;
+      // A gate's message prints its value, compared as a number already.
+      if (timing_key(key) || (relative > 0 && (decomposition_key(key) || key == "message")))
+        continue;
       if (!b.contains(key)) {
         out.push_back(path + "/" + key + ": missing");
         continue;
       }
-      differences(value, b[key], path + "/" + key, out);
+      differences(value, b[key], path + "/" + key, out, relative);
     }
     for (const auto& [key, value] : b.items())
-      if (!a.contains(key)) out.push_back(path + "/" + key + ": extra");
+      if (!a.contains(key) && !(relative > 0 && decomposition_key(key)))
+        out.push_back(path + "/" + key + ": extra");
     return;
   }
   if (a.is_array() && b.is_array() && a.size() == b.size()) {
     for (std::size_t i = 0; i < a.size(); ++i)
-      differences(a[i], b[i], path + "[" + std::to_string(i) + "]", out);
+      differences(a[i], b[i], path + "[" + std::to_string(i) + "]", out, relative);
     return;
   }
   if (a != b) out.push_back(path + ": " + a.dump() + " vs " + b.dump());
 }
 
-std::vector<std::string> differences(const fs::path& a, const fs::path& b) {
+std::vector<std::string> differences(const fs::path& a, const fs::path& b, double relative = 0.0) {
   std::vector<std::string> out;
-  differences(nlohmann::json::parse(read_whole(a)), nlohmann::json::parse(read_whole(b)), "", out);
+  differences(nlohmann::json::parse(read_whole(a)), nlohmann::json::parse(read_whole(b)), "", out,
+              relative);
   return out;
 }
 
@@ -99,6 +118,42 @@ TEST(SharedSuite, ResultsOnThreeRanksEqualTheSerialSuiteAndResumeOnTwo) {
   EXPECT_EQ(kept, runs - 2) << resumed;
   EXPECT_EQ(differences(root / "serial" / "results.json", shared / "results.json"),
             std::vector<std::string>{});
+  fs::remove_all(root);
+}
+
+// --ranks-per-run 2 on 4 ranks: two groups, each making its runs decomposed over its two ranks
+// (and the Regularized SPH runs, which are not decomposed, on its first rank alone). Equal to
+// the serial suite within 1e-9 relative: a decomposed run's norms are within 1e-12, and the
+// convergence fits' standard errors and pair rates difference them, which costs digits.
+TEST(SharedSuite, GroupsOfTwoRanksMakeDecomposedRunsWithTheSerialResults) {
+  const fs::path root =
+      fs::temp_directory_path() / ("shockbench_mpi_groups_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  const std::string suite = "verify --suite quick --cases sod:1 --no-report --out ";
+  const auto serial = run_shockbench(suite + (root / "serial").string() + " --jobs 1 --threads 1");
+  ASSERT_EQ(serial.status, 0) << serial.err;
+  const fs::path groups = root / "groups";
+  ASSERT_EQ(mpi_shockbench(4, suite + groups.string() + " --ranks-per-run 2", root / "err"), 0)
+      << read_whole(root / "err");
+  EXPECT_EQ(differences(root / "serial" / "results.json", groups / "results.json", 1e-9),
+            std::vector<std::string>{});
+  // The standard runs were decomposed over two ranks, the rsph ones made on one.
+  const auto results = nlohmann::json::parse(read_whole(groups / "results.json"));
+  std::size_t decomposed = 0, alone = 0;
+  for (const auto& r : results["runs"]) {
+    const auto run =
+        nlohmann::json::parse(read_whole(groups / r["folder"].get<std::string>() / "run.json"));
+    (run["variant"] == "rsph" ? alone : decomposed) += 1;
+    EXPECT_EQ(run["ranks"], run["variant"] == "rsph" ? 1 : 2) << r["folder"];
+  }
+  EXPECT_GT(decomposed, 0u);
+  EXPECT_GT(alone, 0u);
+  // A group size that does not divide the ranks is bad input.
+  EXPECT_EQ(mpi_shockbench(3, suite + (root / "bad").string() + " --ranks-per-run 2", root / "err"),
+            2);
+  EXPECT_NE(read_whole(root / "err").find("--ranks-per-run 2: must divide the 3 ranks"),
+            std::string::npos)
+      << read_whole(root / "err");
   fs::remove_all(root);
 }
 

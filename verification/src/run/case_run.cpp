@@ -27,6 +27,12 @@ namespace {
 
 namespace sv = shockbench::solver;
 
+// The ranks of the run this thread is making (RunOptions::comm, else the world).
+thread_local const sv::Communicator* run_ranks = nullptr;
+const sv::Communicator& ranks() {
+  return run_ranks ? *run_ranks : sv::Communicator::world();
+}
+
 std::string number(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%g", v);
@@ -124,7 +130,7 @@ void judge_exact(const Problem& problem, const ExactSolution& exact, const sv::S
   const double t = sim.time();
   // A decomposed run is judged on rank 0 over every rank's particles, in id order.
   const sv::ParticleSet<Dim> all = sim.decomposed() ? sim.gathered() : sv::ParticleSet<Dim>{};
-  if (!sv::Communicator::world().root()) return;
+  if (!ranks().root()) return;
   const sv::ParticleSet<Dim>& particles = sim.decomposed() ? all : sim.particles();
   const std::size_t n = sim.decomposed() ? all.size() : sim.n_real();
   ErrorRow base;
@@ -274,14 +280,14 @@ double step_to_end(const PreparedCase<Dim>& prepared, sv::Simulation<Dim>& sim,
     first = from->index + 1;
     // A kill between a snapshot and its .xmf leaves the .xmf out: they are written again.
     for (const auto& e : series) {
-      if (!sv::Communicator::world().root()) break;
+      if (!ranks().root()) break;
       const std::string stem = e.h5_file.substr(0, e.h5_file.size() - 3);
       sv::write_xdmf_snapshot(folder / (stem + ".xmf"), e.h5_file, e.n, Dim, e.time);
     }
   }
   // Decomposed over ranks, rank 0 writes every file; the others only take part in the
   // collective steps (totals, the gather of a snapshot).
-  const bool writer = sv::Communicator::world().root();
+  const bool writer = ranks().root();
   std::optional<sv::ConservationLog<Dim>> log;
   if (writer) {
     log.emplace(folder / "conservation.csv", record.log_initial,
@@ -389,7 +395,7 @@ void record_finished_run(const sv::Simulation<Dim>& sim, const Regularization<Di
   }
   run["neighbour_rebuilds"] = sim.neighbour_rebuilds();
   run["mean_neighbours"] = sim.mean_neighbours();
-  run["ranks"] = sv::Communicator::world().size();
+  run["ranks"] = ranks().size();
   if (const auto* d = sim.decomposition()) {
     const double mine[3] = {double(sim.n_real()), double(d->halo_size()),
                             double(d->comm().bytes_sent())};
@@ -415,7 +421,7 @@ void record_finished_run(const sv::Simulation<Dim>& sim, const Regularization<Di
 // The run decomposed over the world's ranks when there are several.
 sv::SimulationOptions simulation_options(const CaseSettings& s) {
   sv::SimulationOptions o = s.options;
-  if (sv::Communicator::world().parallel()) o.comm = &sv::Communicator::world();
+  if (ranks().parallel()) o.comm = &ranks();
   return o;
 }
 
@@ -470,7 +476,7 @@ void simulate_from(PreparedCase<Dim>& prepared, const std::optional<ExactSolutio
 // The run's files: errors and metrics of a finished run, run.json always; and the summary.
 void write_outcome(RunOutcome& outcome, const CaseSettings& s, std::size_t particles,
                    double wall_s) {
-  if (!sv::Communicator::world().root()) return;  // rank 0 writes a decomposed run's files
+  if (!ranks().root()) return;  // rank 0 writes a decomposed run's files
   nlohmann::json& run = outcome.run;
   run["wall_s"] = wall_s;
   if (run.contains("particle_steps")) {
@@ -493,14 +499,15 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
   const std::optional<ExactSolution> exact = prepared.problem->exact_solution(prepared);
   if (options.threads > 0) omp_set_num_threads(options.threads);
 
-  if (sv::Communicator::world().parallel()) {
+  if (ranks().parallel()) {
     std::string what;
     if (prepared.regularization) what = "Regularized SPH (variant " + s.variant + ")";
     if (prepared.boundary.extended()) what = "the open faces and bodies of " + s.case_name;
     if (prepared.boundary.corner_fix.options.enabled) what = "the corner fix";
     if (!what.empty())
-      throw ParameterError(what + " is not decomposed over MPI ranks yet: run it on one rank "
-                                  "(without mpirun)");
+      throw NotDecomposedError(what
+                               + " is not decomposed over MPI ranks yet: run it on one rank "
+                                 "(without mpirun)");
   }
   RunOutcome outcome;
   outcome.folder = options.out_root / run_folder_name(s.case_name, Dim, s.variant, s.resolution);
@@ -560,6 +567,10 @@ std::string run_folder_name(const std::string& case_name, int dim, const std::st
 
 RunOutcome run_case(const CaseLibrary& library, const CaseRequest& request,
                     const RunOptions& options) {
+  struct Ranks {
+    explicit Ranks(const sv::Communicator* c) { run_ranks = c; }
+    ~Ranks() { run_ranks = nullptr; }
+  } scope(options.comm);
   switch (resolve_dimension(library, request)) {
     case 1:
       return run_in<1>(library, request, options);

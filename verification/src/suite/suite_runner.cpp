@@ -117,6 +117,70 @@ RunOutcome execute(const PlannedRun& r, const SuiteRunOptions& o, int threads) {
   return outcome;
 }
 
+// A run made by a group of ranks together in this process: the group's rank 0 writes it into
+// .partial and renames it, as execute() does for a child's. A run that cannot be decomposed is
+// made by the group's rank 0 alone, as a child process, while the others wait.
+RunOutcome execute_together(const CaseLibrary& library, const PlannedRun& r,
+                            const SuiteRunOptions& o, int threads,
+                            const solver::Communicator& group) {
+  const fs::path runs = o.out / "runs";
+  const fs::path partial = runs / ".partial" / r.folder;
+  const fs::path final_folder = runs / r.folder;
+  std::error_code ec;
+  if (group.root()) {
+    fs::remove_all(partial, ec);
+    fs::create_directories(partial);
+  }
+  RunOptions ro;
+  ro.out_root = partial;
+  ro.quiet = true;
+  ro.threads = threads;
+  ro.snapshots = o.snapshots;
+  ro.comm = &group;
+  RunOutcome outcome;
+  bool alone = false;
+  std::string error;
+  try {
+    outcome = run_case(library, r.request, ro);
+  } catch (const NotDecomposedError&) {
+    alone = true;
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  if (alone) {
+    RunOutcome mine;
+    if (group.root()) mine = execute(r, o, threads);
+    group.wait_for_all();
+    return mine;
+  }
+  group.wait_for_all();  // every rank has left the run before its folder moves
+  if (!group.root()) return outcome;
+  const fs::path written = partial
+                           / run_folder_name(r.request.case_name, r.request.dim, r.request.variant,
+                                             r.request.resolution);
+  fs::remove_all(final_folder, ec);
+  if (error.empty() && fs::exists(written / "run.json")) {
+    solver::write_file_atomically(written / "summary.txt", outcome.summary);
+    fs::rename(written, final_folder);
+  } else {
+    fs::create_directories(final_folder);
+    nlohmann::json run = {{"case", r.request.case_name},
+                          {"dim", r.request.dim},
+                          {"variant", r.request.variant},
+                          {"resolution", r.request.resolution},
+                          {"status", "failed"},
+                          {"error", error.empty() ? "the run wrote no results" : error},
+                          {"wall_s", 0.0},
+                          {"particles", 0},
+                          {"steps", 0}};
+    solver::write_file_atomically(final_folder / "run.json", run.dump(1) + "\n");
+  }
+  fs::remove_all(partial, ec);
+  RunOutcome done = read_run_folder(final_folder);
+  if (!done.ok && done.error.empty()) done.error = "failed";
+  return done;
+}
+
 }  // namespace
 
 std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& plan,
@@ -200,10 +264,50 @@ std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& p
       finish(i, reused);
     }
   };
-  std::vector<std::thread> pool;
-  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  // Groups of ranks_per_run ranks: the group's rank 0 claims, and the group makes the run.
+  auto group_worker = [&](const solver::Communicator& group) {
+    std::size_t k = 0;
+    for (;;) {
+      std::string pick;
+      if (group.root()) {
+        while (pick.empty() && k < order.size()) {
+          const std::size_t i = order[k++];
+          if (!claim(claims, i)) continue;
+          const bool reuse = options.resume
+                             && reusable(options.out / "runs" / plan.runs[i].folder,
+                                         configuration_hash(library, plan.runs[i].request));
+          pick = std::to_string(i) + (reuse ? " kept" : " run");
+        }
+      }
+      pick = group.broadcast(pick, 0);
+      if (pick.empty()) return;
+      const std::size_t i = std::stoul(pick);
+      const bool reused = pick.ends_with(" kept");
+      const fs::path folder = options.out / "runs" / plan.runs[i].folder;
+      try {
+        outcomes[i] = reused ? read_run_folder(folder)
+                             : execute_together(library, plan.runs[i], options, threads, group);
+      } catch (const std::exception& e) {
+        outcomes[i].ok = false;
+        outcomes[i].folder = folder;
+        outcomes[i].error = e.what();
+      }
+      if (group.root()) {
+        ran_here[i] = 1;
+        finish(i, reused);
+      }
+    }
+  };
+  if (shared && options.ranks_per_run > 1) {
+    const solver::Communicator group =
+        options.comm->split(options.comm->rank() / options.ranks_per_run);
+    group_worker(group);
+  } else {
+    std::vector<std::thread> pool;
+    for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+  }
   if (shared) {
     options.comm->wait_for_all();
     if (!options.comm->root()) return outcomes;

@@ -52,6 +52,9 @@ class Communicator {
   void wait_for_all() const;
   // How many ranks of this world share this rank's machine (1 without MPI).
   int ranks_on_node() const;
+  // The ranks of the same colour as a communicator of their own, in rank order (collective). It
+  // lives as long as the program: a group made once, for a suite's runs.
+  Communicator split(int color) const;
 
   // Bytes this rank has sent through all_to_all since it began (the halo and migration traffic).
   std::size_t bytes_sent() const { return bytes_sent_; }
@@ -61,6 +64,7 @@ class Communicator {
   double extreme(double value, bool largest) const;
   int rank_ = 0;
   int size_ = 1;
+  std::uintptr_t handle_ = 0;  // the MPI communicator (0: the world), see communicator.cpp
   mutable std::size_t bytes_sent_ = 0;
 };
 

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <shockbench/solver/parallel/communicator.hpp>
 #include <shockbench/verification/config/case_library.hpp>
 #include <shockbench/verification/norms/errors_file.hpp>
 #include <shockbench/verification/problems/case_setup.hpp>
@@ -24,6 +25,14 @@ struct RunOptions {
   // Continue an interrupted run of the same configuration from the last complete snapshot in
   // its folder (docs/output-files.md, "Restarts"); the outputs equal the uninterrupted run's.
   bool restart = false;
+  // The ranks that make the run together, decomposed (default: the world's).
+  const solver::Communicator* comm = nullptr;
+};
+
+// A run that one rank must make alone (Regularized SPH, open faces, bodies): thrown on every
+// rank of a decomposed run before anything is written.
+struct NotDecomposedError : ParameterError {
+  using ParameterError::ParameterError;
 };
 
 struct RunOutcome {

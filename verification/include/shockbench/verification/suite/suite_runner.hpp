@@ -28,6 +28,9 @@ struct SuiteRunOptions {
   // Under MPI, the ranks that share the suite: each takes the next run no rank has taken yet, the
   // costliest first, and rank 0 gathers every outcome.
   const solver::Communicator* comm = nullptr;
+  // Ranks that make each run together, decomposed, in this process (a divisor of the rank
+  // count; 1: every rank makes its own runs as child processes).
+  int ranks_per_run = 1;
 };
 
 // How one run ended, for progress lines.
