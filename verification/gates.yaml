@@ -649,6 +649,33 @@
   measured: 2.89458
   commit: e77b706
 
+- id: sedov-3d-shock-radius-128-ranks2
+  case: sedov
+  dim: 3
+  resolution: 128
+  quantity: metric
+  metric: shock_radius_error
+  absolute: true
+  max: 0.02
+  label: slow
+  ranks: 2
+  reason: "2.1 million particles decomposed over two ranks: the binned peak within 2% of the exact radius (a bin is 1.2% of it)"
+  measured: -0.00771298
+  commit: d107bb1
+
+- id: sedov-3d-peak-density-128-ranks2
+  case: sedov
+  dim: 3
+  resolution: 128
+  quantity: metric
+  metric: peak_density
+  min: 3.3
+  label: slow
+  ranks: 2
+  reason: "the binned peak keeps growing toward the exact 6 at twice the finest 3D rung's resolution; a guard below its value"
+  measured: 3.59698
+  commit: d107bb1
+
 - id: sedov-2d-binned-density-L1-order
   case: sedov
   dim: 2

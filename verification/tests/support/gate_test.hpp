@@ -16,6 +16,7 @@
 #include <shockbench/verification/config/number_text.hpp>
 #include <shockbench/verification/gates/gates.hpp>
 #include <shockbench/verification/run/run_cache.hpp>
+#include <shockbench/verification/suite/suite_plan.hpp>
 
 namespace shockbench::verification {
 
@@ -42,9 +43,19 @@ inline RunOutcome run_on_ranks([[maybe_unused]] const CaseRequest& r, [[maybe_un
                         + exact_text(r.resolution) + " --variant " + r.variant
                         + " --threads 1 --quiet --no-snapshots --out " + out.string();
   for (const auto& s : r.overrides) command += " --set '" + s + "'";
+  const std::filesystem::path folder =
+      out / run_folder_name(r.case_name, r.dim, r.variant, r.resolution);
+  // The gates of one run share it, as the cache shares serial runs: kept while its
+  // configuration is the same.
+  const std::string hash = configuration_hash(CaseLibrary::embedded(), r);
+  try {
+    const RunOutcome kept = read_run_folder(folder);
+    if (kept.ok && kept.run.value("configuration_hash", "") == hash) return kept;
+  } catch (const std::exception&) {
+  }
   if (std::system(command.c_str()) != 0)
     throw std::runtime_error("the run on " + std::to_string(ranks) + " ranks failed: " + command);
-  return read_run_folder(out / run_folder_name(r.case_name, r.dim, r.variant, r.resolution));
+  return read_run_folder(folder);
 #else
   throw std::runtime_error("this build has no MPI (SHOCKBENCH_MPI=OFF)");
 #endif
