@@ -17,9 +17,19 @@ constexpr int bits_per_axis() {
   return Dim == 1 ? 63 : (Dim == 2 ? 31 : 21);
 }
 // The histogram the cuts come from: 2^12 bins of the key's top bits (balance to 1/4096 of the
-// key range, with a small all-gather).
+// key range, with one small reduction).
 constexpr int histogram_bits = 12;
 constexpr std::uint64_t key_end = std::uint64_t(1) << 63;
+
+// The Morton interleaving of per-axis coordinates of `bits` bits each, axis 0 first at every
+// level: the key's layout, and that of the histogram's cells.
+template <int Dim, typename Coordinates>
+std::uint64_t interleave(const Coordinates& c, int bits) {
+  std::uint64_t key = 0;
+  for (int b = bits - 1; b >= 0; --b)
+    for (int k = 0; k < Dim; ++k) key = (key << 1) | ((std::uint64_t(c[k]) >> b) & 1u);
+  return key;
+}
 
 // Distance along one axis from x to [lo, hi], over the periodic images of x when periodic.
 double axis_distance(double x, double lo, double hi, bool periodic, double length) {
@@ -132,7 +142,6 @@ template <int Dim>
 std::uint64_t DomainDecomposition<Dim>::key(const Vec<Dim>& x) const {
   constexpr int bits = bits_per_axis<Dim>();
   const double cells = std::ldexp(1.0, bits);
-  std::uint64_t key = 0;
   std::array<std::uint64_t, Dim> c{};
   for (int k = 0; k < Dim; ++k) {
     double f = (x[k] - box_.lo[k]) / (box_.hi[k] - box_.lo[k]);
@@ -140,10 +149,8 @@ std::uint64_t DomainDecomposition<Dim>::key(const Vec<Dim>& x) const {
     f = std::clamp(f, 0.0, std::nextafter(1.0, 0.0));
     c[k] = static_cast<std::uint64_t>(f * cells);
   }
-  for (int b = bits - 1; b >= 0; --b)
-    for (int k = 0; k < Dim; ++k) key = (key << 1) | ((c[k] >> b) & 1u);
   // In 2D the bits fill 62 of the 63: the shift keeps the histogram's bins square cells.
-  return key << (63 - bits * Dim);
+  return interleave<Dim>(c, bits) << (63 - bits * Dim);
 }
 
 template <int Dim>
@@ -192,14 +199,19 @@ void DomainDecomposition<Dim>::migrate(ParticleSet<Dim>& p, std::size_t& n_owned
                                        CarriedColumns<Dim> carried) {
   const int ranks = comm_.size();
   const int me = comm_.rank();
-  // The counts each rank would own under the current cuts decide whether to cut again.
+  // The counts each rank would own under the current cuts decide whether to cut again; the
+  // destinations stand unless the cuts move.
+  std::vector<int> destination(n_owned);
   std::vector<std::int64_t> destined(ranks, 0);
-  for (std::size_t i = 0; i < n_owned; ++i) ++destined[owner(p.x[i])];
+  for (std::size_t i = 0; i < n_owned; ++i) ++destined[destination[i] = owner(p.x[i])];
   comm_.sum(std::span<std::int64_t>(destined));
   const double total = double(std::accumulate(destined.begin(), destined.end(), std::int64_t(0)));
   const double mean = total / ranks;
   const double worst = double(*std::max_element(destined.begin(), destined.end()));
-  if (mean > 0 && worst / mean - 1.0 > threshold_) cut(p, n_owned, false);
+  if (mean > 0 && worst / mean - 1.0 > threshold_) {
+    cut(p, n_owned, false);
+    for (std::size_t i = 0; i < n_owned; ++i) destination[i] = owner(p.x[i]);
+  }
 
   // A column travels when it is live (one value per owned particle) on every rank, so that all
   // ranks agree on the width of a particle on the wire.
@@ -216,12 +228,10 @@ void DomainDecomposition<Dim>::migrate(ParticleSet<Dim>& p, std::size_t& n_owned
   }
   // Only the leavers are packed: a particle that stays keeps its place, and the places the
   // leavers held are closed up after the exchange.
-  std::vector<int> destination(n_owned);
   send_counts_.assign(ranks, 0);
   std::vector<std::size_t> kept;
   kept.reserve(n_owned);
   for (std::size_t i = 0; i < n_owned; ++i) {
-    destination[i] = owner(p.x[i]);
     if (destination[i] == me) {
       kept.push_back(i);
     } else {
@@ -280,11 +290,10 @@ void DomainDecomposition<Dim>::migrate(ParticleSet<Dim>& p, std::size_t& n_owned
   send_.clear();
   send_particles_.assign(ranks, 0);
   halo_ = 0;
-  const double owned = static_cast<double>(n);
-  const double largest = comm_.max(owned);
-  const double average = comm_.sum(owned) / ranks;
+  // Migration keeps the total, so the mean is the one above.
+  const double largest = comm_.max(static_cast<double>(n));
   stats_.owned = n;
-  stats_.imbalance = average > 0 ? largest / average - 1.0 : 0.0;
+  stats_.imbalance = mean > 0 ? largest / mean - 1.0 : 0.0;
 }
 
 template <int Dim>
@@ -354,27 +363,31 @@ void DomainDecomposition<Dim>::make_halo(ParticleSet<Dim>& p, std::size_t n_owne
   std::vector<std::vector<std::size_t>> lists(ranks);
   std::vector<std::size_t> marked(ranks, std::numeric_limits<std::size_t>::max());
 
+  // How many cells away a box can be within reach_factor * (the largest h anywhere).
+  std::array<int, 3> reach_cells{0, 0, 0};
+  for (int k = 0; k < Dim; ++k)
+    reach_cells[k] = static_cast<int>(std::ceil(reach_factor * h_top / width[k]));
+
   for (std::size_t c = 0; c < cells; ++c) {
     if (first[c + 1] == first[c]) continue;
     std::array<int, 3> cc{0, 0, 0};
     for (int l = 0; l < axis_bits; ++l)
       for (int k = 0; k < Dim; ++k) cc[k] |= int((c >> (l * Dim + Dim - 1 - k)) & 1u) << l;
-    // The cells whose boxes are within reach_factor * (the largest h anywhere) of this one.
+    // The cells whose boxes are within reach of this one, per axis.
     for (int k = 0; k < 3; ++k) {
       along[k].clear();
       if (k >= Dim) {
         along[k].push_back({0, 0.0});
         continue;
       }
-      const int reach_cells = static_cast<int>(std::ceil(reach_factor * h_top / width[k]));
-      if (box_.periodic[k] && 2 * reach_cells + 1 >= per_axis) {
+      if (box_.periodic[k] && 2 * reach_cells[k] + 1 >= per_axis) {
         for (int j = 0; j < per_axis; ++j) {
           const int d = std::min(std::abs(j - cc[k]), per_axis - std::abs(j - cc[k]));
           along[k].push_back({j, std::max(0, d - 1) * width[k]});
         }
         continue;
       }
-      for (int off = -reach_cells; off <= reach_cells; ++off) {
+      for (int off = -reach_cells[k]; off <= reach_cells[k]; ++off) {
         int j = cc[k] + off;
         if (box_.periodic[k]) {
           j = (j % per_axis + per_axis) % per_axis;
@@ -389,9 +402,7 @@ void DomainDecomposition<Dim>::make_halo(ParticleSet<Dim>& p, std::size_t n_owne
       for (const auto& [j1, g1] : along[1])
         for (const auto& [j2, g2] : along[2]) {
           const std::array<int, 3> other{j0, j1, j2};
-          std::size_t b = 0;
-          for (int l = axis_bits - 1; l >= 0; --l)
-            for (int k = 0; k < Dim; ++k) b = (b << 1) | std::size_t((other[k] >> l) & 1);
+          const std::size_t b = interleave<Dim>(other, axis_bits);
           for (std::size_t e = remote_first[b]; e < remote_first[b + 1]; ++e) {
             const double reach = reach_factor * std::max(local_h[c], remote[e].h) * (1.0 + hair);
             if (g0 * g0 + g1 * g1 + g2 * g2 >= reach * reach) continue;
