@@ -38,13 +38,9 @@ bool reusable(const fs::path& folder, const std::string& hash) {
   }
 }
 
-// The run.json of a run whose process died before writing its own.
-void write_crash_record(const fs::path& folder, const PlannedRun& r, int status) {
+// The run.json of a run that ended without writing its own, with the reason.
+void write_failure_record(const fs::path& folder, const PlannedRun& r, const std::string& why) {
   fs::create_directories(folder);
-  std::string why = status >= 128
-                        ? "the run process was killed by signal " + std::to_string(status - 128)
-                        : "the run process ended with status " + std::to_string(status)
-                              + " without writing its results";
   nlohmann::json run = {{"case", r.request.case_name},
                         {"dim", r.request.dim},
                         {"variant", r.request.variant},
@@ -55,6 +51,35 @@ void write_crash_record(const fs::path& folder, const PlannedRun& r, int status)
                         {"particles", 0},
                         {"steps", 0}};
   solver::write_file_atomically(folder / "run.json", run.dump(1) + "\n");
+}
+
+// A finished run's outcome as its folder holds it; a failure without a reason says "failed".
+RunOutcome read_finished_run(const fs::path& folder) {
+  RunOutcome outcome = read_run_folder(folder);
+  if (!outcome.ok && outcome.error.empty()) outcome.error = "failed";
+  return outcome;
+}
+
+// Moves a run made into .partial to its place under runs/ when it wrote its run.json and
+// `finished`, else records `why` there; then reads it back.
+RunOutcome settle(const PlannedRun& r, const SuiteRunOptions& o, bool finished,
+                  const std::string& summary, const std::string& why) {
+  const fs::path runs = o.out / "runs";
+  const fs::path partial = runs / ".partial" / r.folder;
+  const fs::path final_folder = runs / r.folder;
+  const fs::path written = partial
+                           / run_folder_name(r.request.case_name, r.request.dim, r.request.variant,
+                                             r.request.resolution);
+  std::error_code ec;
+  fs::remove_all(final_folder, ec);
+  if (finished && fs::exists(written / "run.json")) {
+    solver::write_file_atomically(written / "summary.txt", summary);
+    fs::rename(written, final_folder);
+  } else {
+    write_failure_record(final_folder, r, why);
+  }
+  fs::remove_all(partial, ec);
+  return read_finished_run(final_folder);
 }
 
 // Under MPI the ranks take the runs in one order, costliest first, each the next one no rank has
@@ -69,9 +94,7 @@ bool claim(const fs::path& claims, std::size_t index) {
 }
 
 RunOutcome execute(const PlannedRun& r, const SuiteRunOptions& o, int threads) {
-  const fs::path runs = o.out / "runs";
-  const fs::path partial = runs / ".partial" / r.folder;
-  const fs::path final_folder = runs / r.folder;
+  const fs::path partial = o.out / "runs" / ".partial" / r.folder;
   std::error_code ec;
   fs::remove_all(partial, ec);
   fs::create_directories(partial);
@@ -98,23 +121,14 @@ RunOutcome execute(const PlannedRun& r, const SuiteRunOptions& o, int threads) {
   po.capture_stdout = true;  // the run's one-screen summary, kept beside its results
   const ProcessResult result = run_process(argv, po);
 
-  const fs::path written = partial
-                           / run_folder_name(r.request.case_name, r.request.dim, r.request.variant,
-                                             r.request.resolution);
-  fs::remove_all(final_folder, ec);
   // A process killed after writing its run.json (while printing its summary) still died, so its
   // run is failed, as documented, and --resume makes it again.
   const bool killed = result.status >= 128;
-  if (!killed && fs::exists(written / "run.json")) {
-    solver::write_file_atomically(written / "summary.txt", result.out);
-    fs::rename(written, final_folder);
-  } else {
-    write_crash_record(final_folder, r, result.status);
-  }
-  fs::remove_all(partial, ec);
-  RunOutcome outcome = read_run_folder(final_folder);
-  if (!outcome.ok && outcome.error.empty()) outcome.error = "failed";
-  return outcome;
+  const std::string why =
+      killed ? "the run process was killed by signal " + std::to_string(result.status - 128)
+             : "the run process ended with status " + std::to_string(result.status)
+                   + " without writing its results";
+  return settle(r, o, !killed, result.out, why);
 }
 
 // A run made by a group of ranks together in this process: the group's rank 0 writes it into
@@ -123,9 +137,7 @@ RunOutcome execute(const PlannedRun& r, const SuiteRunOptions& o, int threads) {
 RunOutcome execute_together(const CaseLibrary& library, const PlannedRun& r,
                             const SuiteRunOptions& o, int threads,
                             const solver::Communicator& group) {
-  const fs::path runs = o.out / "runs";
-  const fs::path partial = runs / ".partial" / r.folder;
-  const fs::path final_folder = runs / r.folder;
+  const fs::path partial = o.out / "runs" / ".partial" / r.folder;
   std::error_code ec;
   if (group.root()) {
     fs::remove_all(partial, ec);
@@ -155,30 +167,8 @@ RunOutcome execute_together(const CaseLibrary& library, const PlannedRun& r,
   }
   group.wait_for_all();  // every rank has left the run before its folder moves
   if (!group.root()) return outcome;
-  const fs::path written = partial
-                           / run_folder_name(r.request.case_name, r.request.dim, r.request.variant,
-                                             r.request.resolution);
-  fs::remove_all(final_folder, ec);
-  if (error.empty() && fs::exists(written / "run.json")) {
-    solver::write_file_atomically(written / "summary.txt", outcome.summary);
-    fs::rename(written, final_folder);
-  } else {
-    fs::create_directories(final_folder);
-    nlohmann::json run = {{"case", r.request.case_name},
-                          {"dim", r.request.dim},
-                          {"variant", r.request.variant},
-                          {"resolution", r.request.resolution},
-                          {"status", "failed"},
-                          {"error", error.empty() ? "the run wrote no results" : error},
-                          {"wall_s", 0.0},
-                          {"particles", 0},
-                          {"steps", 0}};
-    solver::write_file_atomically(final_folder / "run.json", run.dump(1) + "\n");
-  }
-  fs::remove_all(partial, ec);
-  RunOutcome done = read_run_folder(final_folder);
-  if (!done.ok && done.error.empty()) done.error = "failed";
-  return done;
+  return settle(r, o, error.empty(), outcome.summary,
+                error.empty() ? "the run wrote no results" : error);
 }
 
 }  // namespace
@@ -316,8 +306,7 @@ std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& p
       if (ran_here[i]) continue;
       const fs::path folder = options.out / "runs" / plan.runs[i].folder;
       try {
-        outcomes[i] = read_run_folder(folder);
-        if (!outcomes[i].ok && outcomes[i].error.empty()) outcomes[i].error = "failed";
+        outcomes[i] = read_finished_run(folder);
       } catch (const std::exception& e) {
         outcomes[i].ok = false;
         outcomes[i].folder = folder;
