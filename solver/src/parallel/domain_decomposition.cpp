@@ -4,6 +4,7 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 #include <shockbench/solver/parallel/domain_decomposition.hpp>
@@ -53,66 +54,49 @@ std::size_t halo_width(HaloFields f) {
   return 0;
 }
 
-template <int Dim>
-void pack_fields(const ParticleSet<Dim>& p, std::size_t i, HaloFields f, double* out) {
-  std::size_t c = 0;
+// Every value a field set puts on the wire, in its order: one list serves packing and
+// unpacking, so the two cannot drift apart. Set is a ParticleSet, const when packing.
+template <typename Set, typename Visit>
+void wire_fields(Set& p, std::size_t i, HaloFields f, Visit&& visit) {
+  constexpr int Dim = std::remove_const_t<Set>::dim;
   switch (f) {
     case HaloFields::all:
-      for (int k = 0; k < Dim; ++k) out[c++] = p.x[i][k];
-      for (int k = 0; k < Dim; ++k) out[c++] = p.v[i][k];
-      for (int k = 0; k < Dim; ++k) out[c++] = p.a[i][k];
-      for (const double s :
-           {p.m[i], p.rho[i], p.u[i], p.dudt[i], p.p[i], p.cs[i], p.h[i], p.omega[i], p.alpha[i],
-            p.dalpha_dt[i], p.div_v[i], p.curl_v[i], p.ddiv_v_dt[i]})
-        out[c++] = s;
-      out[c++] = static_cast<double>(p.id[i]);  // ids are below 2^53: exact
-      out[c++] = static_cast<double>(p.level[i]);
+      for (int k = 0; k < Dim; ++k) visit(p.x[i][k]);
+      for (int k = 0; k < Dim; ++k) visit(p.v[i][k]);
+      for (int k = 0; k < Dim; ++k) visit(p.a[i][k]);
+      for (auto* s :
+           {&p.m[i], &p.rho[i], &p.u[i], &p.dudt[i], &p.p[i], &p.cs[i], &p.h[i], &p.omega[i],
+            &p.alpha[i], &p.dalpha_dt[i], &p.div_v[i], &p.curl_v[i], &p.ddiv_v_dt[i]})
+        visit(*s);
+      visit(p.id[i]);  // ids are below 2^53: exact as doubles
+      visit(p.level[i]);
       return;
     case HaloFields::moved:
-      for (int k = 0; k < Dim; ++k) out[c++] = p.x[i][k];
-      for (int k = 0; k < Dim; ++k) out[c++] = p.v[i][k];
-      out[c++] = p.u[i];
-      out[c++] = p.h[i];
-      out[c++] = p.alpha[i];
-      out[c++] = static_cast<double>(p.level[i]);
+      for (int k = 0; k < Dim; ++k) visit(p.x[i][k]);
+      for (int k = 0; k < Dim; ++k) visit(p.v[i][k]);
+      visit(p.u[i]);
+      visit(p.h[i]);
+      visit(p.alpha[i]);
+      visit(p.level[i]);
       return;
     case HaloFields::evaluated:
-      for (const double s :
-           {p.rho[i], p.p[i], p.cs[i], p.h[i], p.omega[i], p.alpha[i], p.div_v[i], p.curl_v[i]})
-        out[c++] = s;
+      for (auto* s : {&p.rho[i], &p.p[i], &p.cs[i], &p.h[i], &p.omega[i], &p.alpha[i], &p.div_v[i],
+                      &p.curl_v[i]})
+        visit(*s);
       return;
   }
 }
 
 template <int Dim>
+void pack_fields(const ParticleSet<Dim>& p, std::size_t i, HaloFields f, double* out) {
+  wire_fields(p, i, f, [&](const auto& value) { *out++ = static_cast<double>(value); });
+}
+
+template <int Dim>
 void unpack_fields(const double* in, HaloFields f, ParticleSet<Dim>& p, std::size_t i) {
-  std::size_t c = 0;
-  switch (f) {
-    case HaloFields::all:
-      for (int k = 0; k < Dim; ++k) p.x[i][k] = in[c++];
-      for (int k = 0; k < Dim; ++k) p.v[i][k] = in[c++];
-      for (int k = 0; k < Dim; ++k) p.a[i][k] = in[c++];
-      for (double* s :
-           {&p.m[i], &p.rho[i], &p.u[i], &p.dudt[i], &p.p[i], &p.cs[i], &p.h[i], &p.omega[i],
-            &p.alpha[i], &p.dalpha_dt[i], &p.div_v[i], &p.curl_v[i], &p.ddiv_v_dt[i]})
-        *s = in[c++];
-      p.id[i] = static_cast<std::int64_t>(in[c++]);
-      p.level[i] = static_cast<std::uint8_t>(in[c++]);
-      return;
-    case HaloFields::moved:
-      for (int k = 0; k < Dim; ++k) p.x[i][k] = in[c++];
-      for (int k = 0; k < Dim; ++k) p.v[i][k] = in[c++];
-      p.u[i] = in[c++];
-      p.h[i] = in[c++];
-      p.alpha[i] = in[c++];
-      p.level[i] = static_cast<std::uint8_t>(in[c++]);
-      return;
-    case HaloFields::evaluated:
-      for (double* s : {&p.rho[i], &p.p[i], &p.cs[i], &p.h[i], &p.omega[i], &p.alpha[i],
-                        &p.div_v[i], &p.curl_v[i]})
-        *s = in[c++];
-      return;
-  }
+  wire_fields(p, i, f, [&](auto& value) {
+    value = static_cast<std::remove_reference_t<decltype(value)>>(*in++);
+  });
 }
 
 }  // namespace
