@@ -33,6 +33,19 @@ RunOutcome read_run_folder(const std::filesystem::path& folder) {
   return o;
 }
 
+bool finished_run_matches(const std::filesystem::path& folder, const std::string& hash) {
+  std::ifstream in(folder / "run.json");
+  if (!in) return false;
+  try {
+    const auto run = nlohmann::json::parse(in);
+    return run.value("status", "") == "ok" && run.value("configuration_hash", "") == hash
+           && std::filesystem::exists(folder / "errors.json")
+           && std::filesystem::exists(folder / "metrics.json");
+  } catch (const std::exception&) {
+    return false;  // a damaged file is run again
+  }
+}
+
 RunCache::RunCache(std::filesystem::path root, CaseLibrary library)
     : root_(std::move(root)), library_(std::move(library)) {
   std::error_code ec;

@@ -2,9 +2,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 #include <fcntl.h>
@@ -24,18 +22,6 @@ namespace fs = std::filesystem;
 // Work of a run, for the time estimate: the plan's estimate, else resolution^(dim + 1).
 double run_cost(const PlannedRun& r) {
   return r.cost > 0 ? r.cost : std::pow(r.request.resolution, r.request.dim + 1);
-}
-
-bool reusable(const fs::path& folder, const std::string& hash) {
-  std::ifstream in(folder / "run.json");
-  if (!in) return false;
-  try {
-    const auto run = nlohmann::json::parse(in);
-    return run.value("status", "") == "ok" && run.value("configuration_hash", "") == hash
-           && fs::exists(folder / "errors.json") && fs::exists(folder / "metrics.json");
-  } catch (const std::exception&) {
-    return false;  // a damaged file is run again
-  }
 }
 
 // The run.json of a run that ended without writing its own, with the reason.
@@ -240,7 +226,8 @@ std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& p
       const fs::path folder = options.out / "runs" / r.folder;
       bool reused = false;
       try {
-        if (options.resume && reusable(folder, configuration_hash(library, r.request))) {
+        if (options.resume
+            && finished_run_matches(folder, configuration_hash(library, r.request))) {
           outcomes[i] = read_run_folder(folder);
           reused = true;
         } else {
@@ -263,9 +250,10 @@ std::vector<RunOutcome> run_suite(const CaseLibrary& library, const SuitePlan& p
         while (pick.empty() && k < order.size()) {
           const std::size_t i = order[k++];
           if (!claim(claims, i)) continue;
-          const bool reuse = options.resume
-                             && reusable(options.out / "runs" / plan.runs[i].folder,
-                                         configuration_hash(library, plan.runs[i].request));
+          const bool reuse =
+              options.resume
+              && finished_run_matches(options.out / "runs" / plan.runs[i].folder,
+                                      configuration_hash(library, plan.runs[i].request));
           pick = std::to_string(i) + (reuse ? " kept" : " run");
         }
       }

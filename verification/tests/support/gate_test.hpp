@@ -47,12 +47,8 @@ inline RunOutcome run_on_ranks([[maybe_unused]] const CaseRequest& r, [[maybe_un
       out / run_folder_name(r.case_name, r.dim, r.variant, r.resolution);
   // The gates of one run share it, as the cache shares serial runs: kept while its
   // configuration is the same.
-  const std::string hash = configuration_hash(CaseLibrary::embedded(), r);
-  try {
-    const RunOutcome kept = read_run_folder(folder);
-    if (kept.ok && kept.run.value("configuration_hash", "") == hash) return kept;
-  } catch (const std::exception&) {
-  }
+  if (finished_run_matches(folder, configuration_hash(CaseLibrary::embedded(), r)))
+    return read_run_folder(folder);
   if (std::system(command.c_str()) != 0)
     throw std::runtime_error("the run on " + std::to_string(ranks) + " ranks failed: " + command);
   return read_run_folder(folder);

@@ -5,6 +5,7 @@
 // the code never reuses an old result.
 
 #include <filesystem>
+#include <string>
 
 #include <shockbench/verification/run/case_run.hpp>
 
@@ -21,6 +22,10 @@ class RunCache {
   CaseLibrary library_;
   std::string stamp_;  // identifies the running binary
 };
+
+// Whether a folder holds a finished, successful run of the configuration with this hash (its
+// run.json, errors.json and metrics.json): what --resume and the slow MPI gates keep.
+bool finished_run_matches(const std::filesystem::path& folder, const std::string& hash);
 
 // Rebuilds an outcome from a run folder (run.json, errors.json, metrics.json).
 RunOutcome read_run_folder(const std::filesystem::path& folder);
