@@ -20,6 +20,11 @@ option(SHOCKBENCH_FUZZ "Build the libFuzzer executables of testing/fuzz (clang; 
 
 find_package(GSL REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+if(SHOCKBENCH_MPI)
+  # The MPI flavour of HDF5 (libhdf5-openmpi-dev), so that the ranks of a decomposed run write
+  # one snapshot together; a plain run opens files with it as with the serial library.
+  set(HDF5_PREFER_PARALLEL TRUE)
+endif()
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CLI11 REQUIRED)

@@ -1,9 +1,15 @@
 # solver/: the SPH library. Depends on Eigen, HDF5 and OpenMP; never includes reference/.
 shockbench_library(shockbench_solver ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shockbench_solver PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX hdf5::hdf5)
-# MPI stays inside solver/src/parallel: no public header includes mpi.h.
+# MPI stays inside solver/src/parallel: no public header includes mpi.h. Parallel HDF5's hdf5.h
+# does, so with it the users of hdf5.h need MPI's headers (and only its C API).
 if(SHOCKBENCH_MPI)
-  target_link_libraries(shockbench_solver PRIVATE MPI::MPI_C)
+  if(HDF5_IS_PARALLEL)
+    target_link_libraries(shockbench_solver PUBLIC MPI::MPI_C)
+    target_compile_definitions(shockbench_solver PUBLIC OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+  else()
+    target_link_libraries(shockbench_solver PRIVATE MPI::MPI_C)
+  endif()
   target_compile_definitions(shockbench_solver PRIVATE SHOCKBENCH_HAVE_MPI=1)
 else()
   target_compile_definitions(shockbench_solver PRIVATE SHOCKBENCH_HAVE_MPI=0)

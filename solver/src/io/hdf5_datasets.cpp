@@ -56,10 +56,10 @@ std::vector<hsize_t> shape_of(const Handle& dset, const std::string& path) {
 
 }  // namespace
 
-Handle create_file(const std::filesystem::path& path) {
+Handle create_file(const std::filesystem::path& path, hid_t access) {
   Handle fcpl = plist(H5Pcreate(H5P_FILE_CREATE), "creating file properties");
   keep_creation_order(fcpl.get());  // applies to the root group
-  return file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT), "creating the file");
+  return file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), access), "creating the file");
 }
 
 Handle open_file(const std::filesystem::path& path, bool writable) {
@@ -110,16 +110,41 @@ std::vector<std::string> link_names(const Location& group) {
 
 Handle write_dataset(const Location& group, const std::string& name, const void* data, hsize_t rows,
                      hsize_t cols, hid_t file_type, hid_t mem_type) {
+  return write_dataset_rows(group, name, data, 0, rows, rows, cols, file_type, mem_type,
+                            H5P_DEFAULT);
+}
+
+Handle write_dataset_rows(const Location& group, const std::string& name, const void* data,
+                          hsize_t first, hsize_t rows, hsize_t total, hsize_t cols, hid_t file_type,
+                          hid_t mem_type, hid_t transfer) {
   const std::string path = group.child(name);
-  const hsize_t dims[2] = {rows, cols};
-  Handle space =
-      dataspace(H5Screate_simple(cols == 0 ? 1 : 2, dims, nullptr), "creating a dataspace");
+  if (first + rows > total)
+    throw std::logic_error("dataset " + path + ": rows [" + std::to_string(first) + ", "
+                           + std::to_string(first + rows) + ") exceed its "
+                           + std::to_string(total));
+  const int rank = cols == 0 ? 1 : 2;
+  const hsize_t dims[2] = {total, cols};
+  Handle space = dataspace(H5Screate_simple(rank, dims, nullptr), "creating a dataspace");
   Handle dset = dataset(H5Dcreate2(group.id, name.c_str(), file_type, space.get(), H5P_DEFAULT,
                                    H5P_DEFAULT, H5P_DEFAULT),
                         "creating dataset " + path);
-  if (rows > 0 && data != nullptr)
-    check(H5Dwrite(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
-          "writing dataset " + path);
+  if (total == 0 || (rows > 0 && data == nullptr)) return dset;
+  // A rank with no rows still takes part in a collective write, with an empty selection.
+  const hsize_t start[2] = {first, 0};
+  const hsize_t count[2] = {rows, cols};
+  const hsize_t mem_dims[2] = {rows > 0 ? rows : 1, cols};
+  Handle memory = dataspace(H5Screate_simple(rank, mem_dims, nullptr), "creating a dataspace");
+  if (rows > 0) {
+    check(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr),
+          "selecting rows of " + path);
+  } else {
+    check(H5Sselect_none(space.get()), "selecting no rows of " + path);
+    check(H5Sselect_none(memory.get()), "selecting no rows of " + path);
+  }
+  const double placeholder = 0.0;  // a buffer for a rank that writes nothing
+  check(H5Dwrite(dset.get(), mem_type, memory.get(), space.get(), transfer,
+                 rows > 0 ? data : &placeholder),
+        "writing dataset " + path);
   return dset;
 }
 

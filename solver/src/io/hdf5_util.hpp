@@ -29,7 +29,7 @@ struct Location {
 };
 
 // Files. create_file truncates; groups created in it keep link and attribute creation order.
-Handle create_file(const std::filesystem::path& path);
+Handle create_file(const std::filesystem::path& path, hid_t access = H5P_DEFAULT);
 // Opens read-only (or read-write), first telling a missing file from a non-HDF5 one.
 Handle open_file(const std::filesystem::path& path, bool writable);
 
@@ -71,6 +71,12 @@ std::vector<std::string> read_string_array(const Location& loc, const std::strin
 // file_type is the on-disk type (e.g. H5T_IEEE_F64LE), mem_type the native one.
 Handle write_dataset(const Location& group, const std::string& name, const void* data, hsize_t rows,
                      hsize_t cols, hid_t file_type, hid_t mem_type);
+// Rows [first, first + rows) of a dataset of `total` rows that the ranks of a shared file write
+// together: every rank calls it with its own rows (possibly none) and the same name, total and
+// types; `transfer` is the collective transfer list (H5P_DEFAULT in a file of one writer).
+Handle write_dataset_rows(const Location& group, const std::string& name, const void* data,
+                          hsize_t first, hsize_t rows, hsize_t total, hsize_t cols, hid_t file_type,
+                          hid_t mem_type, hid_t transfer);
 // Reads into `data` (rows x cols elements), checking rank, shape and type class first.
 void read_dataset(const Location& group, const std::string& name, void* data, hsize_t rows,
                   hsize_t cols, hid_t mem_type);

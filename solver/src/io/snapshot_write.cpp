@@ -2,15 +2,19 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <cstring>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <system_error>
+#include <variant>
 #include <vector>
 
 #include "io/hdf5_util.hpp"
 #include "io/snapshot_fields.hpp"
 #include "io/snapshot_names.hpp"
+#include "parallel/collective_hdf5.hpp"
 
 #include <shockbench/solver/io/atomic_write.hpp>
 #include <shockbench/solver/io/snapshot.hpp>
@@ -20,6 +24,17 @@ namespace {
 
 using hdf5::Location;
 namespace names = snapshot_names;
+
+// How the ranks share a file: rows [first, first + n) of each particle dataset of `total` rows
+// are this rank's, and the root alone fills the datasets there is one copy of (extra groups).
+// One writer: all rows, default property lists.
+struct Sharing {
+  hid_t access = H5P_DEFAULT;
+  hid_t transfer = H5P_DEFAULT;
+  std::uint64_t first = 0;
+  std::uint64_t total = 0;
+  bool root = true;
+};
 
 // Keys the writer sets itself in a group must not also come from the caller's list.
 void check_no_reserved(const AttributeList& list, std::span<const char* const> reserved,
@@ -132,7 +147,8 @@ void write_tool_groups(const Location& root, const Box<Dim>& box) {
 }
 
 template <int Dim>
-void write_provenance(const Location& root, const SnapshotMetadata<Dim>& md) {
+void write_provenance(const Location& root, const SnapshotMetadata<Dim>& md,
+                      const Sharing& sharing) {
   {
     hdf5::Handle g = hdf5::create_group(root, "Parameters");
     hdf5::write_attributes(Location{g.get(), "/Parameters"}, md.parameters);
@@ -174,8 +190,9 @@ void write_provenance(const Location& root, const SnapshotMetadata<Dim>& md) {
     const Location group{g.get(), root.child(extra.name)};
     hdf5::write_attributes(group, extra.attributes);
     for (const auto& [name, values] : extra.arrays) {
-      hdf5::write_dataset(group, name, values.data(), values.size(), 0, H5T_IEEE_F64LE,
-                          H5T_NATIVE_DOUBLE);
+      hdf5::write_dataset_rows(group, name, values.data(), 0, sharing.root ? values.size() : 0,
+                               values.size(), 0, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                               sharing.transfer);
     }
   }
 }
@@ -213,7 +230,7 @@ void write_unit_attributes(const Location& d, const snapshot_detail::UnitExponen
 
 template <int Dim>
 void write_particles(const Location& root, const ParticleSet<Dim>& particles, std::size_t n,
-                     const std::string& group = "PartType0") {
+                     const Sharing& sharing, const std::string& group = "PartType0") {
   hdf5::Handle g = hdf5::create_group(root, group);
   const Location part{g.get(), "/" + group};
   std::vector<double> rows;  // N x 3 buffer of a vector field, reused
@@ -225,11 +242,14 @@ void write_particles(const Location& root, const ParticleSet<Dim>& particles, st
       rows.assign(n * snapshot_detail::vector_columns, 0.0);
       for (std::size_t i = 0; i < n; ++i)
         for (int k = 0; k < Dim; ++k) rows[i * snapshot_detail::vector_columns + k] = field[i][k];
-      dset = hdf5::write_dataset(part, spec.name, rows.data(), n, snapshot_detail::vector_columns,
-                                 H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE);
+      dset = hdf5::write_dataset_rows(part, spec.name, rows.data(), sharing.first, n, sharing.total,
+                                      snapshot_detail::vector_columns, H5T_IEEE_F64LE,
+                                      H5T_NATIVE_DOUBLE, sharing.transfer);
     } else {
       using Type = snapshot_detail::Hdf5Type<T>;
-      dset = hdf5::write_dataset(part, spec.name, field.data(), n, 0, Type::file(), Type::memory());
+      dset =
+          hdf5::write_dataset_rows(part, spec.name, field.data(), sharing.first, n, sharing.total,
+                                   0, Type::file(), Type::memory(), sharing.transfer);
     }
     write_unit_attributes(Location{dset.get(), part.child(spec.name)}, spec.units,
                           spec.description);
@@ -240,20 +260,71 @@ void write_particles(const Location& root, const ParticleSet<Dim>& particles, st
 
 template <int Dim>
 void write_file(const std::filesystem::path& path, const ParticleSet<Dim>& particles, std::size_t n,
-                const SnapshotMetadata<Dim>& md, std::span<const ParticleSet<Dim>> departed) {
-  hdf5::Handle file = hdf5::create_file(path);
+                const SnapshotMetadata<Dim>& md, std::span<const ParticleSet<Dim>> departed,
+                const Sharing& sharing) {
+  hdf5::Handle file = hdf5::create_file(path, sharing.access);
   hdf5::Handle root_group = hdf5::group(H5Gopen2(file.get(), "/", H5P_DEFAULT), "opening /");
   const Location root{root_group.get(), "/"};
-  write_header(root, n, md);
+  write_header(root, sharing.total, md);
   write_tool_groups(root, md.box);
-  write_provenance(root, md);
-  write_particles(root, particles, n);
+  write_provenance(root, md, sharing);
+  write_particles(root, particles, n, sharing);
   for (std::size_t k = 0; k < departed.size(); ++k) {
-    write_particles(root, departed[k], departed[k].size(),
+    const Sharing alone{H5P_DEFAULT, H5P_DEFAULT, 0, departed[k].size(), true};
+    write_particles(root, departed[k], departed[k].size(), alone,
                     snapshot_detail::departed_group + std::to_string(k));
   }
   root_group.close("/");
   file.close("the file");
+}
+
+// The metadata as text, every double in hexadecimal (exact), to check that the ranks writing a
+// file together agree on it: HDF5 takes the attributes from one of them.
+void add_list(std::string& out, const AttributeList& list) {
+  char buffer[64];
+  for (const auto& [key, value] : list) {
+    out += key;
+    out += '=';
+    if (const auto* text = std::get_if<std::string>(&value)) {
+      out += *text;
+    } else if (const auto* number = std::get_if<double>(&value)) {
+      std::snprintf(buffer, sizeof buffer, "%a", *number);
+      out += buffer;
+    } else {
+      out += std::to_string(std::get<std::int64_t>(value));
+    }
+    out += '\n';
+  }
+}
+
+template <int Dim>
+std::string digest(const SnapshotMetadata<Dim>& md) {
+  AttributeList state{{"time", md.time}, {"step", md.step},
+                      {"dt", md.dt},     {"next", md.next_output_index},
+                      {"eta", md.eta},   {"cfl", md.cfl}};
+  for (int k = 0; k < Dim; ++k) {
+    state.emplace_back("lo", md.box.lo[k]);
+    state.emplace_back("hi", md.box.hi[k]);
+    state.emplace_back("periodic", std::int64_t(md.box.periodic[k]));
+  }
+  for (const std::string* text : {&md.code_name, &md.code_version, &md.git_commit, &md.build_flags,
+                                  &md.scheme_name, &md.scheme_reference, &md.kernel})
+    state.emplace_back("text", *text);
+  std::string out;
+  add_list(out, state);
+  add_list(out, md.run_state);
+  add_list(out, md.scheme_parameters);
+  add_list(out, md.parameters);
+  for (const auto& g : md.extra_groups) {
+    out += "[" + g.name + "]\n";
+    add_list(out, g.attributes);
+    for (const auto& [name, values] : g.arrays) {
+      AttributeList array;
+      for (const double v : values) array.emplace_back(name, v);
+      add_list(out, array);
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -272,11 +343,63 @@ void write_snapshot(const std::filesystem::path& path, const ParticleSet<Dim>& p
   const hdf5::ErrorPrintingOff quiet;
   try {
     write_atomically(path, [&](const std::filesystem::path& tmp) {
-      write_file(tmp, particles, n_write, metadata, departed);
+      write_file(tmp, particles, n_write, metadata, departed, Sharing{.total = n_write});
     });
   } catch (const std::runtime_error& e) {
     throw std::runtime_error("snapshot " + path.string() + ": " + e.what());
   }
+}
+
+template <int Dim>
+void write_snapshot_together(const std::filesystem::path& path, const IdBlock<Dim>& block,
+                             const SnapshotMetadata<Dim>& metadata, const Communicator& comm) {
+  block.particles.check_consistent();
+  validate(metadata);
+  const std::string mine = digest(metadata);
+  if (comm.any(comm.broadcast(mine, 0) != mine))
+    throw std::logic_error("snapshot " + path.string()
+                           + ": the ranks writing it together hold different metadata");
+  if (!comm.parallel()) {
+    write_snapshot(path, block.particles, block.particles.size(), metadata);
+    return;
+  }
+  if (!collective_hdf5_available())
+    throw std::logic_error("snapshot " + path.string()
+                           + ": writing from several ranks needs parallel HDF5 in the build");
+  const hdf5::ErrorPrintingOff quiet;
+  // Every rank opens the root's temporary file; the root alone renames it once all have closed.
+  const std::filesystem::path tmp = comm.broadcast(temporary_path(path).string(), 0);
+  std::string failure;
+  try {
+    const hdf5::Handle access =
+        hdf5::plist(collective_file_access(comm), "creating MPI-IO file access");
+    const hdf5::Handle transfer = hdf5::plist(collective_transfer(), "creating transfers");
+    const Sharing sharing{access.get(), transfer.get(), block.first, block.total, comm.root()};
+    write_file(tmp, block.particles, block.particles.size(), metadata,
+               std::span<const ParticleSet<Dim>>{}, sharing);
+  } catch (const std::runtime_error& e) {
+    failure = e.what();
+  }
+  if (comm.any(!failure.empty())) {
+    std::error_code ignored;
+    if (comm.root()) std::filesystem::remove(tmp, ignored);
+    throw std::runtime_error("snapshot " + path.string() + ": "
+                             + (failure.empty() ? "another rank failed to write it" : failure));
+  }
+  if (comm.root()) {
+    try {
+      write_atomically(path, [](const std::filesystem::path&) {});  // the file is written
+    } catch (const std::runtime_error& e) {
+      failure = e.what();
+    }
+  }
+  if (comm.any(!failure.empty()))
+    throw std::runtime_error("snapshot " + path.string() + ": "
+                             + (failure.empty() ? "the root failed to rename it" : failure));
+}
+
+bool collective_snapshots() {
+  return collective_hdf5_available();
 }
 
 template void write_snapshot<1>(const std::filesystem::path&, const ParticleSet<1>&, std::size_t,
@@ -285,5 +408,12 @@ template void write_snapshot<2>(const std::filesystem::path&, const ParticleSet<
                                 const SnapshotMetadata<2>&, std::span<const ParticleSet<2>>);
 template void write_snapshot<3>(const std::filesystem::path&, const ParticleSet<3>&, std::size_t,
                                 const SnapshotMetadata<3>&, std::span<const ParticleSet<3>>);
+
+template void write_snapshot_together<1>(const std::filesystem::path&, const IdBlock<1>&,
+                                         const SnapshotMetadata<1>&, const Communicator&);
+template void write_snapshot_together<2>(const std::filesystem::path&, const IdBlock<2>&,
+                                         const SnapshotMetadata<2>&, const Communicator&);
+template void write_snapshot_together<3>(const std::filesystem::path&, const IdBlock<3>&,
+                                         const SnapshotMetadata<3>&, const Communicator&);
 
 }  // namespace shockbench::solver

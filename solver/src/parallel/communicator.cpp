@@ -9,10 +9,7 @@
 #include <shockbench/solver/parallel/communicator.hpp>
 
 #if SHOCKBENCH_HAVE_MPI
-// The C API only: the deprecated C++ bindings would need libmpi_cxx.
-#define OMPI_SKIP_MPICXX 1
-#define MPICH_SKIP_MPICXX 1
-#include <mpi.h>
+#include "parallel/mpi_handle.hpp"
 #endif
 
 namespace shockbench::solver {
@@ -28,26 +25,6 @@ void check(int code, const char* what) {
   if (code != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
 }
 
-// The header keeps mpi.h out: the communicator travels as an integer wide enough for either
-// kind of MPI_Comm (a pointer in Open MPI, an int in MPICH). 0 stands for MPI_COMM_WORLD.
-template <typename Comm = MPI_Comm>
-Comm mpi(std::uintptr_t handle) {
-  if (handle == 0) return MPI_COMM_WORLD;
-  if constexpr (std::is_pointer_v<Comm>) {
-    return reinterpret_cast<Comm>(handle);
-  } else {
-    return static_cast<Comm>(handle);
-  }
-}
-
-template <typename Comm = MPI_Comm>
-std::uintptr_t handle_of(Comm comm) {
-  if constexpr (std::is_pointer_v<Comm>) {
-    return reinterpret_cast<std::uintptr_t>(comm);
-  } else {
-    return static_cast<std::uintptr_t>(comm);
-  }
-}
 #endif
 
 }  // namespace

@@ -476,6 +476,56 @@ ParticleSet<Dim> DomainDecomposition<Dim>::gather(const ParticleSet<Dim>& p,
   return all;
 }
 
+template <int Dim>
+IdBlock<Dim> DomainDecomposition<Dim>::id_block(const ParticleSet<Dim>& p,
+                                                std::size_t n_owned) const {
+  IdBlock<Dim> block;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t i = 0; i < n_owned; ++i) {
+    lo = std::min(lo, double(p.id[i]));  // ids are below 2^53: exact as doubles
+    hi = std::max(hi, double(p.id[i]));
+  }
+  lo = comm_.min(lo);
+  hi = comm_.max(hi);
+  block.total = std::uint64_t(comm_.sum(std::int64_t(n_owned)));
+  if (block.total == 0) return block;
+  // Equal ranges of id values, so equal counts when the ids are 0..N-1; the rank of an id grows
+  // with it, so the ranks' blocks follow each other in id order.
+  const int ranks = comm_.size();
+  const double width = (hi - lo + 1.0) / ranks;
+  auto rank_of = [&](std::int64_t id) {
+    return std::min(ranks - 1, static_cast<int>((double(id) - lo) / width));
+  };
+  std::vector<int> counts(ranks, 0);
+  for (std::size_t i = 0; i < n_owned; ++i) ++counts[rank_of(p.id[i])];
+  std::vector<std::size_t> order(n_owned), next(ranks, 0);
+  for (int r = 1; r < ranks; ++r) next[r] = next[r - 1] + counts[r - 1];
+  for (std::size_t i = 0; i < n_owned; ++i) order[next[rank_of(p.id[i])]++] = i;
+  std::vector<double> send;
+  send.reserve(n_owned * packed_width<Dim>());
+  for (const std::size_t i : order) pack_particle(p, i, send);
+  for (int& c : counts) c *= static_cast<int>(packed_width<Dim>());
+  std::vector<double> recv;
+  std::vector<int> recv_counts;
+  comm_.all_to_all(send, counts, recv, recv_counts);
+  const std::size_t n = recv.size() / packed_width<Dim>();
+  block.particles.resize(n);
+  for (std::size_t k = 0; k < n; ++k)
+    unpack_particle(
+        std::span<const double>(recv.data() + k * packed_width<Dim>(), packed_width<Dim>()),
+        block.particles, k);
+  std::vector<std::size_t> by_id(n);
+  std::iota(by_id.begin(), by_id.end(), 0);
+  std::sort(by_id.begin(), by_id.end(), [&](std::size_t a, std::size_t b) {
+    return block.particles.id[a] < block.particles.id[b];
+  });
+  block.particles.permute(by_id);
+  const double mine = double(n);
+  const auto sizes = comm_.all_gather(std::span<const double>(&mine, 1));
+  for (int r = 0; r < comm_.rank(); ++r) block.first += std::uint64_t(sizes[r][0]);
+  return block;
+}
+
 template class DomainDecomposition<1>;
 template class DomainDecomposition<2>;
 template class DomainDecomposition<3>;

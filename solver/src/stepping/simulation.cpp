@@ -125,6 +125,14 @@ ParticleSet<Dim> Simulation<Dim>::gathered() const {
 }
 
 template <int Dim>
+IdBlock<Dim> Simulation<Dim>::id_block() const {
+  if (domain_) return domain_->id_block(particles_, n_real_);
+  IdBlock<Dim> block{particles_, 0, n_real_};
+  block.particles.resize(n_real_);
+  return block;
+}
+
+template <int Dim>
 ConservedTotals<Dim> Simulation<Dim>::totals() const {
   ConservedTotals<Dim> t = conserved_totals(particles_, n_real_);
   if (!domain_) return t;

@@ -285,8 +285,8 @@ double step_to_end(const PreparedCase<Dim>& prepared, sv::Simulation<Dim>& sim,
       sv::write_xdmf_snapshot(folder / (stem + ".xmf"), e.h5_file, e.n, Dim, e.time);
     }
   }
-  // Decomposed over ranks, rank 0 writes every file; the others only take part in the
-  // collective steps (totals, the gather of a snapshot).
+  // Decomposed over ranks, the ranks write each snapshot together and rank 0 every other file;
+  // the others only take part in the collective steps (totals, snapshots).
   const bool writer = ranks().root();
   std::optional<sv::ConservationLog<Dim>> log;
   if (writer) {
@@ -300,12 +300,21 @@ double step_to_end(const PreparedCase<Dim>& prepared, sv::Simulation<Dim>& sim,
     m.extra_groups.push_back(run_record_group(record));
     if (regularization.regularizer)
       m.extra_groups.push_back(sv::regularizer_group(*regularization.regularizer));
-    const auto departed = sim.departed();
-    const sv::ParticleSet<Dim> all = sim.decomposed() ? sim.gathered() : sv::ParticleSet<Dim>{};
-    if (!writer) return;
-    const sv::ParticleSet<Dim>& out = sim.decomposed() ? all : sim.particles();
-    const std::size_t n = sim.decomposed() ? all.size() : sim.n_real();
-    sv::write_snapshot<Dim>(folder / (name + ".h5"), out, n, m, departed);
+    std::size_t n = sim.n_real();
+    if (sim.decomposed() && sv::collective_snapshots()) {
+      const sv::IdBlock<Dim> block = sim.id_block();
+      n = block.total;
+      sv::write_snapshot_together<Dim>(folder / (name + ".h5"), block, m,
+                                       sim.decomposition()->comm());
+      if (!writer) return;
+    } else {
+      // Without parallel HDF5 a decomposed run's snapshot goes through rank 0.
+      const sv::ParticleSet<Dim> all = sim.decomposed() ? sim.gathered() : sv::ParticleSet<Dim>{};
+      if (!writer) return;
+      const sv::ParticleSet<Dim>& out = sim.decomposed() ? all : sim.particles();
+      n = sim.decomposed() ? all.size() : sim.n_real();
+      sv::write_snapshot<Dim>(folder / (name + ".h5"), out, n, m, sim.departed());
+    }
     sv::write_xdmf_snapshot(folder / (name + ".xmf"), name + ".h5", n, Dim, sim.time());
     series.push_back({name + ".h5", n, sim.time()});
   };

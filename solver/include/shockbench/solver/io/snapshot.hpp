@@ -29,8 +29,9 @@
 //   free-form groups of SnapshotMetadata::extra_groups, and /Reference (snapshot_reference.hpp).
 //
 // Writes are atomic (atomic_write.hpp): the file is written to a temporary sibling and renamed
-// over `path`, so a crash leaves either the old file or the new one. Not thread-safe (serial
-// HDF5).
+// over `path`, so a crash leaves either the old file or the new one. Not thread-safe. A
+// decomposed run's ranks write one file together (write_snapshot_together), particles in id
+// order.
 
 #include <cstddef>
 #include <cstdint>
@@ -43,6 +44,8 @@
 
 #include <shockbench/solver/core/box.hpp>
 #include <shockbench/solver/core/particle_set.hpp>
+#include <shockbench/solver/parallel/communicator.hpp>
+#include <shockbench/solver/parallel/domain_decomposition.hpp>
 
 namespace shockbench::solver {
 
@@ -116,6 +119,18 @@ void write_snapshot(const std::filesystem::path& path, const ParticleSet<Dim>& p
                     std::size_t n_write, const SnapshotMetadata<Dim>& metadata,
                     std::span<const ParticleSet<Dim>> departed = {});
 
+// A decomposed run's snapshot, written by the ranks of `comm` together (collective): each passes
+// its block of the id order (Simulation::id_block) and the same metadata, and the file is the
+// one write_snapshot makes of the whole set in id order. Parallel HDF5 with collective
+// transfers; atomic as write_snapshot (the root renames the file once every rank has closed it).
+// Throws as write_snapshot does, on every rank; std::logic_error if the ranks' metadata differ,
+// or for more than one rank in a build without parallel HDF5 (collective_snapshots()).
+template <int Dim>
+void write_snapshot_together(const std::filesystem::path& path, const IdBlock<Dim>& block,
+                             const SnapshotMetadata<Dim>& metadata, const Communicator& comm);
+// Whether this build writes one snapshot from several ranks (MPI and parallel HDF5).
+bool collective_snapshots();
+
 // Reads a snapshot written by write_snapshot back, every field bit for bit, and its metadata
 // (lists in the order written; groups other than the standard ones become extra_groups).
 // Throws std::runtime_error with a one-line message naming the file and the group, dataset or
@@ -133,6 +148,12 @@ extern template void write_snapshot<2>(const std::filesystem::path&, const Parti
 extern template void write_snapshot<3>(const std::filesystem::path&, const ParticleSet<3>&,
                                        std::size_t, const SnapshotMetadata<3>&,
                                        std::span<const ParticleSet<3>>);
+extern template void write_snapshot_together<1>(const std::filesystem::path&, const IdBlock<1>&,
+                                                const SnapshotMetadata<1>&, const Communicator&);
+extern template void write_snapshot_together<2>(const std::filesystem::path&, const IdBlock<2>&,
+                                                const SnapshotMetadata<2>&, const Communicator&);
+extern template void write_snapshot_together<3>(const std::filesystem::path&, const IdBlock<3>&,
+                                                const SnapshotMetadata<3>&, const Communicator&);
 extern template Snapshot<1> read_snapshot<1>(const std::filesystem::path&);
 extern template Snapshot<2> read_snapshot<2>(const std::filesystem::path&);
 extern template Snapshot<3> read_snapshot<3>(const std::filesystem::path&);

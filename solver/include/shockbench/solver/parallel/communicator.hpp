@@ -56,6 +56,10 @@ class Communicator {
   // lives as long as the program: a group made once, for a suite's runs.
   Communicator split(int color) const;
 
+  // The MPI communicator as an integer (0: the world; see src/parallel/mpi_handle.hpp), for the
+  // MPI-IO file access of parallel HDF5.
+  std::uintptr_t native_handle() const { return handle_; }
+
   // Bytes this rank has sent through all_to_all since it began (the halo and migration traffic).
   std::size_t bytes_sent() const { return bytes_sent_; }
 

@@ -42,6 +42,14 @@ struct DecompositionStats {
   double imbalance = 0.0;  // max owned / mean owned - 1 at the last rebuild
 };
 
+// A rank's part of a set in id order: rows [first, first + particles.size()) of `total`.
+template <int Dim>
+struct IdBlock {
+  ParticleSet<Dim> particles;
+  std::uint64_t first = 0;
+  std::uint64_t total = 0;
+};
+
 template <int Dim>
 class DomainDecomposition {
  public:
@@ -66,6 +74,10 @@ class DomainDecomposition {
 
   // Every rank's owned particles gathered on rank 0 in id order (empty elsewhere). Collective.
   ParticleSet<Dim> gather(const ParticleSet<Dim>& particles, std::size_t n_owned) const;
+  // This rank's share of the id order, for a snapshot every rank writes together: the owned
+  // particles redistributed so that rank r holds the r-th of K equal ranges of id values,
+  // sorted by id. Collective.
+  IdBlock<Dim> id_block(const ParticleSet<Dim>& particles, std::size_t n_owned) const;
 
   const Communicator& comm() const { return comm_; }
   const DecompositionStats& stats() const { return stats_; }

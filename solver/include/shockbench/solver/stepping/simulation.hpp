@@ -159,6 +159,9 @@ class Simulation {
   // The real particles of every rank on rank 0, in id order (a serial run: a copy of the reals
   // in their own order); empty on the other ranks.
   ParticleSet<Dim> gathered() const;
+  // This rank's block of the id order (DomainDecomposition::id_block), for a snapshot the ranks
+  // write together; a serial run's block is a copy of its reals, rows [0, n_real).
+  IdBlock<Dim> id_block() const;
 
  private:
   void start(BoundarySpec<Dim> boundary, double time, std::int64_t rows_joined);
