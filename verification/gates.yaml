@@ -457,6 +457,57 @@
   measured: 3.52966e-18
   commit: e77b706
 
+- id: sedov-3d-shock-radius-32-individual
+  case: sedov
+  dim: 3
+  resolution: 32
+  set: ["Run:timesteps=individual", "Run:bin_limit=1"]
+  quantity: metric
+  metric: shock_radius_error
+  absolute: true
+  max: 0.02
+  reason: "individual time steps with the limiter and the wake-up: the blast front within 2% of the exact radius, as with global steps"
+  measured: 0.00329
+  commit: aec2cf5
+
+- id: sedov-3d-energy-32-individual
+  case: sedov
+  dim: 3
+  resolution: 32
+  set: ["Run:timesteps=individual", "Run:bin_limit=1"]
+  quantity: conservation
+  metric: energy
+  max: 1.0e-3
+  reason: "individual time steps, neighbours at most a factor 2 apart (Phantom's limiter): the global run's bound, checked where every step has ended"
+  measured: 8.27e-06
+  commit: aec2cf5
+
+- id: sedov-2d-shock-radius-128-individual
+  case: sedov
+  dim: 2
+  resolution: 128
+  set: ["Run:timesteps=individual"]
+  quantity: metric
+  metric: shock_radius_error
+  absolute: true
+  max: 0.02
+  reason: "individual time steps (default limiter): the blast front within 2% of the exact radius, as with global steps"
+  measured: 0.0147
+  commit: aec2cf5
+
+- id: noh-2d-post-shock-density-100-individual
+  case: noh
+  dim: 2
+  resolution: 100
+  set: ["Run:timesteps=individual"]
+  quantity: metric
+  metric: post_shock_density_error
+  absolute: true
+  max: 0.05
+  reason: "individual time steps (default limiter): mean density between 3h and the shock within 5% of 16 (Noh 1987), as with global steps"
+  measured: 0.0395
+  commit: aec2cf5
+
 - id: noh-2d-post-shock-density-100
   case: noh
   dim: 2

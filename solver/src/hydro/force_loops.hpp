@@ -249,9 +249,9 @@ template <typename K, typename Form, int Dim, typename Separation>
 void force_gather(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourList& list,
                   const Separation& separation, const PairCoefficients& coefficients,
                   std::span<const ForceSource<Dim>> src, std::span<double> v_sig,
-                  std::vector<PairBuffer<Dim>>& buffers) {
+                  std::vector<PairBuffer<Dim>>& buffers, std::span<const std::uint32_t> only) {
   using F = PairBuffer<Dim>;
-  const auto count = static_cast<std::ptrdiff_t>(n_active);
+  const auto count = static_cast<std::ptrdiff_t>(only.empty() ? n_active : only.size());
   const double support2 = K::support * K::support;
   buffers.resize(static_cast<std::size_t>(omp_get_max_threads()));
 #pragma omp parallel
@@ -259,9 +259,10 @@ void force_gather(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourList
     PairBuffer<Dim>& buffer = buffers[static_cast<std::size_t>(omp_get_thread_num())];
     const PairColumns<Dim> col(buffer);
 #pragma omp for schedule(dynamic, 64)
-    for (std::ptrdiff_t i = 0; i < count; ++i) {
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+      const std::size_t i = only.empty() ? std::size_t(k) : only[std::size_t(k)];
       const ForceSource<Dim>& a = src[i];
-      const auto neighbours = list.of(static_cast<std::size_t>(i));
+      const auto neighbours = list.of(i);
       const PairSide sa = a.side;
       double a0 = 0.0, a1 = 0.0, a2 = 0.0, du_dt = 0.0, v_max = sa.c;
       for (std::size_t first = 0; first < neighbours.size(); first += F::kChunk) {
@@ -381,7 +382,8 @@ void force_symmetric(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourL
 
 template <typename K, int Dim>
 void force_loop(ParticleSet<Dim>& particles, std::size_t n_active, const NeighbourList& list,
-                const Box<Dim>& box, const Scheme& scheme, ForceWorkspace<Dim>& work) {
+                const Box<Dim>& box, const Scheme& scheme, ForceWorkspace<Dim>& work,
+                std::span<const std::uint32_t> only = {}) {
   if (n_active > particles.size() || list.particles() < n_active) {
     throw std::invalid_argument("forces: n_active must not exceed the particles or the list");
   }
@@ -390,8 +392,9 @@ void force_loop(ParticleSet<Dim>& particles, std::size_t n_active, const Neighbo
   std::vector<PairBuffer<Dim>>& buffers = work.pairs->buffers;
   work.v_sig.resize(n_active);
   const PairCoefficients coefficients = PairCoefficients::from(scheme);
-  const bool symmetric = work.sweep == PairSweep::symmetric
-                         || (work.sweep == PairSweep::automatic && omp_get_max_threads() == 1);
+  const bool symmetric = only.empty()
+                         && (work.sweep == PairSweep::symmetric
+                             || (work.sweep == PairSweep::automatic && omp_get_max_threads() == 1));
   with_separation(box, [&](const auto& separation) {
     with_formulation(scheme, [&]<typename Form>() {
       if (symmetric) {
@@ -402,7 +405,7 @@ void force_loop(ParticleSet<Dim>& particles, std::size_t n_active, const Neighbo
       } else {
         force_gather<K, Form, Dim>(particles, n_active, list, separation, coefficients,
                                    std::span<const ForceSource<Dim>>(work.source), work.v_sig,
-                                   buffers);
+                                   buffers, only);
       }
     });
   });

@@ -43,10 +43,11 @@ ForceWorkspace<Dim>::~ForceWorkspace() = default;
 
 template <int Dim>
 void compute_forces(ParticleSet<Dim>& particles, std::size_t n_active, const NeighbourList& list,
-                    const Box<Dim>& box, const Scheme& scheme, ForceWorkspace<Dim>& work) {
+                    const Box<Dim>& box, const Scheme& scheme, ForceWorkspace<Dim>& work,
+                    std::span<const std::uint32_t> only) {
   scheme.validate();
   with_kernel<Dim>(scheme.kernel, [&]<typename K>() {
-    force_loop<K, Dim>(particles, n_active, list, box, scheme, work);
+    force_loop<K, Dim>(particles, n_active, list, box, scheme, work, only);
   });
 }
 
@@ -55,7 +56,8 @@ void compute_forces(ParticleSet<Dim>& particles, std::size_t n_active, const Nei
                                             std::span<const double>, const Box<D>&, const Scheme&, \
                                             DensityWorkspace<D>&, const DensityOptions&);          \
   template void compute_forces<D>(ParticleSet<D>&, std::size_t, const NeighbourList&,              \
-                                  const Box<D>&, const Scheme&, ForceWorkspace<D>&);               \
+                                  const Box<D>&, const Scheme&, ForceWorkspace<D>&,                \
+                                  std::span<const std::uint32_t>);                                 \
   template struct ForceWorkspace<D>;
 SHOCKBENCH_INSTANTIATE(1)
 SHOCKBENCH_INSTANTIATE(2)

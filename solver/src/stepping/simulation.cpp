@@ -81,6 +81,17 @@ Simulation<Dim>::Simulation(ParticleSet<Dim> particles, BoundarySpec<Dim> bounda
 
 template <int Dim>
 void Simulation<Dim>::decompose(const BoundarySpec<Dim>& boundary) {
+  if (options_.individual_steps) {
+    if (options_.integrator != Integrator::leapfrog_kdk || boundary.extended()
+        || boundary.corner_fix.options.enabled
+        || (options_.comm != nullptr && options_.comm->parallel()))
+      throw std::invalid_argument(
+          "simulation: individual time steps need the leapfrog, one rank, and no open faces, "
+          "bodies or corner fix yet");
+    if (options_.bin_limit < 0 || options_.bin_limit > 8)
+      throw std::invalid_argument("simulation: bin_limit " + std::to_string(options_.bin_limit)
+                                  + " must be in [0, 8]");
+  }
   if (options_.comm == nullptr || !options_.comm->parallel()) return;
   if (boundary.extended() || boundary.corner_fix.options.enabled) {
     throw std::invalid_argument(
@@ -200,6 +211,7 @@ void Simulation<Dim>::rebuild(StepReport& report) {
     // the integrator's scratch (values of this step, per particle) must follow the sort too.
     lists_.sort_by_cell(particles_, box, state_.step, [this](std::span<const std::size_t> order) {
       scratch_.follow(order, n_real_);
+      timeline_.follow(order);
     });
   }
   if (domain_) domain_->make_halo(particles_, n_real_, support_ * (1.0 + options_.skin));
@@ -275,8 +287,20 @@ void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
 
   // The lists are complete within support (1 + skin) h0_i - 2 max|d - c| of particle i (the
   // proof of (*), with c the midrange of the displacements).
+  // Individual time steps: only the particles whose step ends now are evaluated (their indices
+  // are taken after the rebuild, which may have sorted the reals), each with its own time since
+  // its previous evaluation; everyone when everyone's step ends.
+  std::span<const std::uint32_t> only;
+  std::span<const double> dt_each;
+  if (timeline_.open) {
+    timeline_.collect_ending(n_real_, active_, dt_each_);
+    dt_each = dt_each_;
+    if (active_.size() < n_real_) only = active_;
+  }
   DensityOptions density_options;
   density_options.dt_since_previous = dt_since_previous;
+  density_options.only = only;
+  density_options.dt_each = dt_each;
   DensityReport density = compute_density(particles_, n_real_, lists_.list(),
                                           lists_.reach(n_real_, support_, drift.spread), box,
                                           scheme_, density_work_, density_options);
@@ -308,11 +332,16 @@ void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
                               density_work_, density_options);
   }
 
-  apply_equation_of_state(particles_, IdealGas{scheme_.gamma}, 0, n_real_);
-  update_switches(particles_, n_real_, dt_since_previous, scheme_);
+  if (only.empty()) {
+    apply_equation_of_state(particles_, IdealGas{scheme_.gamma}, 0, n_real_);
+  } else {
+    apply_equation_of_state(particles_, IdealGas{scheme_.gamma}, only);
+  }
+  update_switches(particles_, n_real_, dt_since_previous, scheme_, only, dt_each);
   if (domain_) domain_->refresh_halo(particles_, n_real_, HaloFields::evaluated);  // force pass
   blocks_.update(particles_, eval_time_);
-  compute_forces(particles_, n_real_, lists_.list(), box, scheme_, force_work_);
+  compute_forces(particles_, n_real_, lists_.list(), box, scheme_, force_work_, only);
+  if (!only.empty()) return;  // the time steps are the particles' own (individual_step)
   TimeStep ts = time_step(particles_, n_real_, force_work_.v_sig, scheme_);
   double limiting_id = n_real_ > 0 ? double(particles_.id[ts.particle]) : -1.0;
   if (domain_) {
@@ -345,6 +374,7 @@ StepReport Simulation<Dim>::step(double t_stop) {
     throw std::invalid_argument("step: t_stop " + std::to_string(t_stop)
                                 + " is not after the current time " + std::to_string(state_.time));
   }
+  if (options_.individual_steps) return individual_step(t_stop);
   if (blocks_.spec().open()) exchange_open_boundaries(report);
   // Between steps, on the state the integrator carries (v, u at the full step), so the reset
   // persists; the evaluation of this step then takes p from the new u.
@@ -380,6 +410,7 @@ StepReport Simulation<Dim>::step(double t_stop) {
   report.step = state_.step;
   report.time = state_.time;
   report.dt = dt;
+  report.active = n_real_;
   return report;
 }
 
@@ -396,6 +427,8 @@ template <int Dim>
 ConservationErrors<Dim> Simulation<Dim>::remap(ParticleSet<Dim> particles) {
   particles.check_consistent();
   if (domain_) throw std::invalid_argument("remap: a decomposed run cannot be remapped yet");
+  if (options_.individual_steps)
+    throw std::invalid_argument("remap: a run on individual time steps cannot be remapped yet");
   if (particles.size() == 0) throw std::invalid_argument("remap: no particles");
   const ConservedTotals<Dim> before = totals();
   particles_ = std::move(particles);

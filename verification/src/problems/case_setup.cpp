@@ -69,6 +69,12 @@ void read_scheme_settings(ParameterSet& p, const std::string& variant, CaseSetti
   }
   s.options.integrator = solver::parse_integrator(p.text("Scheme", "integrator"));
   s.options.skin = p.number("Run", "skin", Range::closed(0.0, 1.0), 0.15);
+  s.options.individual_steps =
+      p.choice("Run", "timesteps", {"global", "individual"}, "global") == "individual";
+  s.options.bin_limit = static_cast<int>(p.integer("Run", "bin_limit", Range::closed(0.0, 8.0), 2));
+  if (s.options.individual_steps && s.options.integrator != solver::Integrator::leapfrog_kdk)
+    throw ParameterError("Run:timesteps: individual needs Scheme:integrator leapfrog_kdk, not "
+                         + std::string(solver::to_string(s.options.integrator)));
   s.metrics = read_metrics(p);
 }
 
@@ -206,6 +212,12 @@ PreparedCase<Dim> prepare_case(const CaseLibrary& library, const CaseRequest& re
   check_memory(out.problem->particle_estimate(p, s), Dim, limit);
   out.initial = out.problem->initial_state(out);
   out.boundary = out.problem->boundaries(out);
+  if (s.options.individual_steps
+      && (out.regularization || out.boundary.extended() || out.boundary.corner_fix.options.enabled))
+    throw ParameterError(
+        "Run:timesteps: individual is not supported yet with remaps (regularized variants), open "
+        "faces, bodies or the corner fix (case "
+        + s.case_name + ", variant " + s.variant + ")");
   p.check_all_used();
   // A metric whose window misses its feature would judge the run on the wrong part of it.
   if (const auto exact = out.problem->exact_solution(out)) {

@@ -329,7 +329,8 @@ double step_to_end(const PreparedCase<Dim>& prepared, sv::Simulation<Dim>& sim,
       const sv::ConservedTotals<Dim> totals = sim.totals();
       const std::size_t particles = sim.n_global();
       if (log) log->record(r.step, r.time, r.dt, totals);
-      record.particle_steps += double(particles);
+      record.particle_steps +=
+          sim.options().individual_steps ? double(r.active) : double(particles);
       progress.update(std::size_t(r.step), r.time, r.dt, particles);
     }
     if (options.snapshots || k == s.snapshots) write(k);
@@ -528,6 +529,10 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
       throw ParameterError(
           "--restart: --no-snapshots writes no snapshot before the last one, "
           "so there is nothing to restart from");
+    if (s.options.individual_steps)
+      throw ParameterError(
+          "--restart: a run on individual time steps (Run:timesteps: individual) does not "
+          "restart yet");
     from = find_restart_point<Dim>(outcome.folder, prepared.parameters.hash(), s.snapshots - 1);
   }
   const bool existed = std::filesystem::exists(outcome.folder);

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <span>
 
 #include <shockbench/solver/core/particle_set.hpp>
 
@@ -26,6 +28,20 @@ void apply_equation_of_state(ParticleSet<Dim>& particles, const IdealGas& gas, s
   const auto n = static_cast<std::ptrdiff_t>(end);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = static_cast<std::ptrdiff_t>(begin); i < n; ++i) {
+    const double p = gas.pressure(particles.rho[i], particles.u[i]);
+    particles.p[i] = p;
+    particles.cs[i] = gas.sound_speed(particles.rho[i], p);
+  }
+}
+
+// The same for the listed particles (individual time steps).
+template <int Dim>
+void apply_equation_of_state(ParticleSet<Dim>& particles, const IdealGas& gas,
+                             std::span<const std::uint32_t> only) {
+  const auto n = static_cast<std::ptrdiff_t>(only.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const std::size_t i = only[std::size_t(k)];
     const double p = gas.pressure(particles.rho[i], particles.u[i]);
     particles.p[i] = p;
     particles.cs[i] = gas.sound_speed(particles.rho[i], p);

@@ -39,6 +39,9 @@ struct DensityOptions {
   double dt_since_previous = 0.0;
   // Active particles to update; empty: all i < n_active.
   std::span<const std::uint32_t> only{};
+  // Per particle (indexed like the particles, n_active entries), the time since its own previous
+  // density pass, in place of dt_since_previous (individual time steps); empty: not used.
+  std::span<const double> dt_each{};
 };
 
 struct DensityReport {
@@ -100,6 +103,8 @@ DensityReport density_sweep(ParticleSet<Dim>& particles, std::size_t n_active,
       const double reach_i = reach.empty() ? inf : reach[i];
       const double h_max = reach_i / K::support;
       const auto neighbours = list.of(i);
+      const double dt_previous =
+          options.dt_each.empty() ? options.dt_since_previous : options.dt_each[i];
       if (pair) {
         const DensitySums<Dim> sums =
             pair_density_sums<K, Dim>(particles, i, neighbours, separation, scheme.pair_kernel);
@@ -110,9 +115,8 @@ DensityReport density_sweep(ParticleSet<Dim>& particles, std::size_t n_active,
         const double div_v = sums.div_v(1.0);
         particles.rho[i] = sums.rho;
         particles.omega[i] = 1.0;
-        particles.ddiv_v_dt[i] = options.dt_since_previous > 0.0
-                                     ? (div_v - particles.div_v[i]) / options.dt_since_previous
-                                     : 0.0;
+        particles.ddiv_v_dt[i] =
+            dt_previous > 0.0 ? (div_v - particles.div_v[i]) / dt_previous : 0.0;
         particles.div_v[i] = div_v;
         particles.curl_v[i] = sums.curl_v(1.0);
         continue;
@@ -122,7 +126,7 @@ DensityReport density_sweep(ParticleSet<Dim>& particles, std::size_t n_active,
       SmoothingSolution<Dim> sol;
       if (adaptive) {
         const double h_guess = predicted_h<Dim>(particles.h[i], particles.div_v[i],
-                                                particles.ddiv_v_dt[i], options.dt_since_previous);
+                                                particles.ddiv_v_dt[i], dt_previous);
         sol = solve_smoothing_length<K, Dim>(cache, m[i], h_guess, h_max, scheme.eta,
                                              scheme.h_tolerance, scheme.h_max_iterations);
       } else if (particles.h[i] > h_max) {
@@ -149,9 +153,7 @@ DensityReport density_sweep(ParticleSet<Dim>& particles, std::size_t n_active,
       particles.h[i] = sol.h;
       particles.rho[i] = sol.sums.rho;
       particles.omega[i] = omega;
-      particles.ddiv_v_dt[i] = options.dt_since_previous > 0.0
-                                   ? (div_v - particles.div_v[i]) / options.dt_since_previous
-                                   : 0.0;
+      particles.ddiv_v_dt[i] = dt_previous > 0.0 ? (div_v - particles.div_v[i]) / dt_previous : 0.0;
       particles.div_v[i] = div_v;
       particles.curl_v[i] = sol.sums.curl_v(omega);
     }

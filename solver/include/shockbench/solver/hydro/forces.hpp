@@ -14,7 +14,9 @@
 // sources); compute_forces is the entry point.
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include <shockbench/solver/core/box.hpp>
@@ -53,8 +55,11 @@ struct ForceWorkspace {
 };
 
 // Run-time kernel dispatch of the force loops (instantiated for Dim = 1, 2, 3 in the library).
+// `only`: the rates of those particles alone (individual time steps), by the gather loop; the
+// others' a, dudt and v_sig are left as they were. Empty: every i < n_active.
 template <int Dim>
 void compute_forces(ParticleSet<Dim>& particles, std::size_t n_active, const NeighbourList& list,
-                    const Box<Dim>& box, const Scheme& scheme, ForceWorkspace<Dim>& work);
+                    const Box<Dim>& box, const Scheme& scheme, ForceWorkspace<Dim>& work,
+                    std::span<const std::uint32_t> only = {});
 
 }  // namespace shockbench::solver

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <span>
 
 #include <shockbench/solver/core/kernel_type.hpp>
 #include <shockbench/solver/core/particle_set.hpp>
@@ -66,12 +68,18 @@ inline double cullen_dehnen_alpha(double alpha, double div_v, double ddiv_v_dt, 
 //   balsara         alpha_i = alpha f_i (the effective value, for output), dalpha_dt = 0
 //   morris_monaghan dalpha_dt = morris_monaghan_rate (alpha_i is advanced by advance_alpha)
 //   cullen_dehnen   alpha_i = cullen_dehnen_alpha(..., dt), dalpha_dt = 0
+// `only`: those particles alone (empty: i < n_active); `dt_each`: each particle's own time since
+// its previous call, indexed like the particles (individual time steps; empty: dt).
 template <int Dim>
-void update_switches(ParticleSet<Dim>& p, std::size_t n_active, double dt, const Scheme& s) {
+void update_switches(ParticleSet<Dim>& p, std::size_t n_active, double dt, const Scheme& s,
+                     std::span<const std::uint32_t> only = {},
+                     std::span<const double> dt_each = {}) {
   const double support = support_of(s.kernel);
-  const auto n = static_cast<std::ptrdiff_t>(n_active);
+  const auto n = static_cast<std::ptrdiff_t>(only.empty() ? n_active : only.size());
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const std::size_t i = only.empty() ? std::size_t(k) : only[std::size_t(k)];
+    const double dt_i = dt_each.empty() ? dt : dt_each[i];
     double alpha = p.alpha[i];
     double rate = 0.0;
     switch (s.viscosity_switch) {
@@ -87,7 +95,7 @@ void update_switches(ParticleSet<Dim>& p, std::size_t n_active, double dt, const
         break;
       case ViscositySwitch::cullen_dehnen:
         alpha = cullen_dehnen_alpha(alpha, p.div_v[i], p.ddiv_v_dt[i], p.curl_v[i], p.cs[i], p.h[i],
-                                    dt, support, s);
+                                    dt_i, support, s);
         break;
     }
     p.alpha[i] = alpha;

@@ -49,6 +49,8 @@ struct StepReport {
   std::size_t joined = 0;           // particles that joined from the inflow buffer
   std::size_t removed = 0;          // particles removed at the outflows
   std::size_t corner_resets = 0;    // particles the corner fix reset
+  std::size_t active = 0;           // particles this step updated (all of them: global steps)
+  std::size_t woken = 0;            // individual steps: particles woken in mid-step
 };
 
 }  // namespace shockbench::solver

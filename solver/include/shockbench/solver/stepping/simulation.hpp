@@ -63,6 +63,7 @@
 #include <shockbench/solver/stepping/integrator_scratch.hpp>
 #include <shockbench/solver/stepping/neighbour_list_lifetime.hpp>
 #include <shockbench/solver/stepping/run_state.hpp>
+#include <shockbench/solver/stepping/timeline.hpp>
 
 namespace shockbench::solver {
 
@@ -81,6 +82,14 @@ struct SimulationOptions {
   // remaps are not decomposed yet (the constructor refuses them).
   const Communicator* comm = nullptr;
   double rebalance_threshold = 0.05;  // imbalance that makes the domains be cut again
+  // Individual time steps (time_bins.hpp, docs/individual-time-steps.md): each particle on its
+  // own power-of-two bin of the longest step, at most bin_limit bins coarser than any
+  // neighbour's; a sync point is every t_stop passed to step(). Leapfrog only, one rank, no
+  // open faces, bodies, corner fix or remaps (the constructor refuses the rest). wake_up off
+  // lets a blast run into sleeping gas: the negative control of the tests, nothing else.
+  bool individual_steps = false;
+  int bin_limit = 2;
+  bool wake_up = true;
 };
 
 template <int Dim>
@@ -165,6 +174,12 @@ class Simulation {
 
  private:
   void start(BoundarySpec<Dim> boundary, double time, std::int64_t rows_joined);
+  // Individual time steps (simulation_individual.cpp): a timeline from now to t_stop, and one
+  // step on it.
+  void open_timeline(double t_stop);
+  // The limiter over the reals marked in ending_, which begin a step at tick `now`.
+  void limit_bins(Tick now);
+  StepReport individual_step(double t_stop);
   void evaluate(double dt_since_previous, StepReport& report);
   void rebuild(StepReport& report);
   void make_boundary_blocks(StepReport& report);
@@ -186,6 +201,11 @@ class Simulation {
   NeighbourListLifetime<Dim> lists_;
   ConservationLedger<Dim> ledger_;
   IntegratorScratch<Dim> scratch_;
+  Timeline<Dim> timeline_;
+  std::vector<std::uint8_t> ending_;   // per real: 1 its step ends now, 2 woken, 0 neither
+  std::vector<std::uint32_t> active_;  // the reals the evaluation updates (individual steps)
+  std::vector<double> dt_each_;        // and each one's time since its previous evaluation
+  std::vector<std::uint32_t> asleep_;  // the reals in mid-step (individual steps)
   DensityWorkspace<Dim> density_work_;
   ForceWorkspace<Dim> force_work_;
   std::optional<DomainDecomposition<Dim>> domain_;
