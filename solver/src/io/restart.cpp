@@ -101,6 +101,13 @@ void record_run_state(const Simulation<Dim>& simulation, SnapshotMetadata<Dim>& 
   a.emplace_back("ParticlesJoined", std::int64_t(t.particles_joined));
   a.emplace_back("ParticlesRemoved", std::int64_t(t.particles_removed));
   a.emplace_back("CornerFixEnergy", t.corner_fix_energy);
+  // Individual time steps: the first bins after the restart read the last evaluation's signal
+  // velocities, which no particle field holds.
+  if (simulation.options().individual_steps) {
+    const auto v_sig = simulation.signal_velocities();
+    metadata.extra_groups.push_back(
+        {std::string(time_steps_group), {}, {{"SignalVelocities", {v_sig.begin(), v_sig.end()}}}});
+  }
 }
 
 template <int Dim>
@@ -134,6 +141,10 @@ RestartState<Dim> restart_state(const SnapshotMetadata<Dim>& metadata) {
   r.tallies.particles_joined = optional_count(a, "ParticlesJoined");
   r.tallies.particles_removed = optional_count(a, "ParticlesRemoved");
   r.tallies.corner_fix_energy = optional_attribute(a, "CornerFixEnergy");
+  for (const auto& g : metadata.extra_groups)
+    if (g.name == time_steps_group)
+      for (const auto& [name, values] : g.arrays)
+        if (name == "SignalVelocities") r.signal_velocities = values;
   return r;
 }
 

@@ -12,6 +12,7 @@
 
 #include <shockbench/solver/core/equation_of_state.hpp>
 #include <shockbench/solver/hydro/switches.hpp>
+#include <shockbench/solver/neighbours/cell_list.hpp>
 #include <shockbench/solver/stepping/simulation.hpp>
 
 namespace shockbench::solver {
@@ -28,7 +29,20 @@ double own_step(const ParticleSet<Dim>& p, std::size_t i, double v_sig, const Sc
 }  // namespace
 
 template <int Dim>
-void Simulation<Dim>::limit_bins(Tick now) {
+std::span<const double> Simulation<Dim>::signal_velocities() const {
+  return {force_work_.v_sig.data(), std::min(force_work_.v_sig.size(), n_real_)};
+}
+
+template <int Dim>
+void Simulation<Dim>::restore_signal_velocities(std::vector<double> v_sig) {
+  if (v_sig.size() != n_real_)
+    throw std::invalid_argument("restore_signal_velocities: " + std::to_string(v_sig.size())
+                                + " values for " + std::to_string(n_real_) + " particles");
+  force_work_.v_sig = std::move(v_sig);
+}
+
+template <int Dim>
+void Simulation<Dim>::limit_bins(Tick now, const NeighbourList& list) {
   // Against the neighbours' bins, the new ones of those that begin a step now too, until the
   // limiter holds everywhere: bins only get finer, so it ends, and the result does not depend on
   // the order the particles are visited in.
@@ -38,7 +52,7 @@ void Simulation<Dim>::limit_bins(Tick now) {
     for (std::size_t i = 0; i < n_real_; ++i) {
       if (!ending_[i]) continue;
       int finest = 0;
-      for (const std::uint32_t j : lists_.list().of(i))
+      for (const std::uint32_t j : list.of(i))
         if (j < n_real_) finest = std::max(finest, int(bin[j]));
       const int b = limited_bin(bin[i], finest, options_.bin_limit, now);
       if (b != bin[i]) {
@@ -71,8 +85,15 @@ void Simulation<Dim>::open_timeline(double t_stop) {
     const double dt = std::min(own_step(particles_, i, force_work_.v_sig[i], scheme_), tl.dt_max);
     tl.bin[i] = static_cast<std::uint8_t>(bin_for(dt, tl.dt_max));
   }
+  // The limiter's neighbours at the start of a timeline come from an exact search over the reals
+  // alone, not from the lists of the last evaluation, which a run restarted here does not have.
+  ParticleSet<Dim> reals = particles_;
+  reals.resize(n_real_);
+  CellList<Dim> cells(support_, 0.0);
+  cells.build(reals, blocks_.box());
+  cells.neighbours(start_list_);
   ending_.assign(n_real_, 1);  // everyone begins now
-  limit_bins(0);
+  limit_bins(0, start_list_);
   for (std::size_t i = 0; i < n_real_; ++i) {
     const double dt = step_of(tl.bin[i], tl.dt_max);
     tl.a_begin[i] = particles_.a[i];
@@ -91,7 +112,7 @@ StepReport Simulation<Dim>::individual_step(double t_stop) {
     if (force_work_.v_sig.size() < n_real_)
       throw std::logic_error(
           "individual time steps: a restart needs the signal velocities of the "
-          "last evaluation, which a snapshot does not hold yet");
+          "last evaluation (restore_signal_velocities)");
     open_timeline(t_stop);
   } else if (t_stop != tl.t_end) {
     throw std::logic_error("individual time steps: t_stop " + std::to_string(t_stop)
@@ -153,7 +174,7 @@ StepReport Simulation<Dim>::individual_step(double t_stop) {
       const double dt_own = std::min(own_step(p, i, force_work_.v_sig[i], scheme_), tl.dt_max);
       bin[i] = static_cast<std::uint8_t>(aligned_bin(bin_for(dt_own, tl.dt_max), next));
     }
-    limit_bins(next);
+    limit_bins(next, lists_.list());
     // Wake-up: a neighbour in mid-step on a bin coarser than the limit allows ends its step now.
     if (options_.wake_up) {
       for (std::size_t i = 0; i < n_real_; ++i) {
@@ -202,9 +223,15 @@ StepReport Simulation<Dim>::individual_step(double t_stop) {
   return report;
 }
 
-template void Simulation<1>::limit_bins(Tick);
-template void Simulation<2>::limit_bins(Tick);
-template void Simulation<3>::limit_bins(Tick);
+template std::span<const double> Simulation<1>::signal_velocities() const;
+template std::span<const double> Simulation<2>::signal_velocities() const;
+template std::span<const double> Simulation<3>::signal_velocities() const;
+template void Simulation<1>::restore_signal_velocities(std::vector<double>);
+template void Simulation<2>::restore_signal_velocities(std::vector<double>);
+template void Simulation<3>::restore_signal_velocities(std::vector<double>);
+template void Simulation<1>::limit_bins(Tick, const NeighbourList&);
+template void Simulation<2>::limit_bins(Tick, const NeighbourList&);
+template void Simulation<3>::limit_bins(Tick, const NeighbourList&);
 template void Simulation<1>::open_timeline(double);
 template void Simulation<2>::open_timeline(double);
 template void Simulation<3>::open_timeline(double);

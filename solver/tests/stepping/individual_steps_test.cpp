@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
+#include <shockbench/solver/io/restart.hpp>
 #include <shockbench/solver/setups/initial_conditions.hpp>
 #include <shockbench/solver/stepping/simulation.hpp>
 #include <shockbench/solver/stepping/time_bins.hpp>
@@ -136,6 +138,50 @@ TEST(IndividualSteps, ASedovBlastKeepsItsEnergyOnlyWithTheWakeUp) {
   EXPECT_GE(std::abs(i.energy_error), std::abs(i.end_energy_error));
   EXPECT_LT(std::abs(i.energy_error), 1e-3);
   EXPECT_GT(std::abs(s.end_energy_error), 1e-3);
+}
+
+// A restart from a snapshot at a sync point repeats the run bit for bit: the snapshot carries the
+// signal velocities the first bins read (restart.hpp).
+TEST(IndividualSteps, ARestartAtASyncPointRepeatsTheRunBitForBit) {
+  const auto path = std::filesystem::temp_directory_path() / "shockbench_individual_restart.h5";
+  const double t1 = 0.01, t2 = 0.025;
+  SedovParams params;
+  params.resolution = 24;
+  const auto ic = sedov_blast<2>(params);
+  SimulationOptions options;
+  options.individual_steps = true;
+  Simulation<2> straight(ic.particles, ic.boundary, blast_scheme(), options);
+  straight.run_until(t1);
+  SnapshotMetadata<2> meta;
+  meta.box = ic.boundary.box;
+  record_run_state(straight, meta);
+  write_snapshot<2>(path, straight.particles(), straight.n_real(), meta);
+  straight.sync_point();
+  straight.run_until(t2);
+
+  const Snapshot<2> snap = read_snapshot<2>(path);
+  RestartState<2> restart = restart_state(snap.metadata);
+  ASSERT_EQ(restart.signal_velocities.size(), snap.particles.size());
+  Simulation<2> resumed(snap.particles, ic.boundary, blast_scheme(), options, restart.state,
+                        restart.initial);
+  resumed.restore_signal_velocities(std::move(restart.signal_velocities));
+  resumed.run_until(t2);
+  EXPECT_EQ(resumed.state().step, straight.state().step);
+  ASSERT_EQ(resumed.n_real(), straight.n_real());
+  const auto& a = straight.particles();
+  const auto& b = resumed.particles();
+  for (std::size_t i = 0; i < a.size() && i < straight.n_real(); ++i) {
+    ASSERT_EQ(a.id[i], b.id[i]) << i;
+    ASSERT_EQ(std::memcmp(&a.x[i], &b.x[i], sizeof(a.x[i])), 0) << "x " << i;
+    ASSERT_EQ(std::memcmp(&a.v[i], &b.v[i], sizeof(a.v[i])), 0) << "v " << i;
+    ASSERT_EQ(std::memcmp(&a.u[i], &b.u[i], sizeof(double)), 0) << "u " << i;
+    ASSERT_EQ(std::memcmp(&a.rho[i], &b.rho[i], sizeof(double)), 0) << "rho " << i;
+  }
+  // Without the signal velocities the restart is refused, not guessed.
+  Simulation<2> blind(snap.particles, ic.boundary, blast_scheme(), options, restart.state,
+                      restart.initial);
+  EXPECT_THROW(blind.step(t2), std::logic_error);
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -54,6 +54,9 @@ std::vector<RestartCase> restart_cases() {
        "windtunnel-step-2d-standard-n20", 3, 8},
       {"sod_2d_two_threads", "sod --dim 2 --resolution 60 --set Case:snapshots=10",
        "sod-2d-standard-n60", 3, 10, 2},
+      {"sedov_2d_individual_steps",
+       "sedov --dim 2 --resolution 64 --set Case:snapshots=10 --set Run:timesteps=individual",
+       "sedov-2d-standard-n64", 3, 10},
   };
 }
 

@@ -472,6 +472,12 @@ void simulate_from(PreparedCase<Dim>& prepared, const std::optional<ExactSolutio
   sv::Simulation<Dim> sim(std::move(from.snapshot.particles), prepared.boundary, s.scheme,
                           simulation_options(s), from.state.state, from.state.initial);
   sim.restore_tallies(from.state.tallies);
+  if (s.options.individual_steps) {
+    if (from.state.signal_velocities.size() != sim.n_real())
+      throw ParameterError("--restart: " + from.file.string() + " holds no signal velocities for "
+                           "its particles (group /TimeSteps), which individual time steps need");
+    sim.restore_signal_velocities(std::move(from.state.signal_velocities));
+  }
   if (!from.snapshot.departed.empty()) sim.restore_departed(std::move(from.snapshot.departed));
   Regularization<Dim> regularization;
   resume_regularization(prepared, sim, from, regularization);
@@ -529,10 +535,7 @@ RunOutcome run_in(const CaseLibrary& library, const CaseRequest& request,
       throw ParameterError(
           "--restart: --no-snapshots writes no snapshot before the last one, "
           "so there is nothing to restart from");
-    if (s.options.individual_steps)
-      throw ParameterError(
-          "--restart: a run on individual time steps (Run:timesteps: individual) does not "
-          "restart yet");
+
     from = find_restart_point<Dim>(outcome.folder, prepared.parameters.hash(), s.snapshots - 1);
   }
   const bool existed = std::filesystem::exists(outcome.folder);

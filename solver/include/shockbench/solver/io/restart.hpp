@@ -5,11 +5,16 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <shockbench/solver/io/snapshot.hpp>
 #include <shockbench/solver/stepping/simulation.hpp>
 
 namespace shockbench::solver {
+
+// The snapshot group of a run on individual time steps: its array SignalVelocities.
+inline constexpr std::string_view time_steps_group = "TimeSteps";
 
 // Sets time, step, dt and run_state of `metadata` from the simulation (keys DtLast,
 // BoundaryImpulse<k>, InitialMass, InitialMomentum<k>, InitialKinetic, InitialThermal; with open
@@ -35,6 +40,9 @@ struct RestartState {
   RunState state;
   ConservedTotals<Dim> initial;
   RunTallies<Dim> tallies;  // pass to Simulation::restore_tallies
+  // Individual time steps: the signal velocities of the last evaluation, in the file's particle
+  // order (pass to Simulation::restore_signal_velocities); empty otherwise.
+  std::vector<double> signal_velocities;
 };
 
 // Reads it back; throws std::runtime_error naming the missing /RunState attribute.

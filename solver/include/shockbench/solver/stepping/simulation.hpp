@@ -48,6 +48,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <shockbench/solver/boundaries/boundary_spec.hpp>
@@ -168,6 +169,11 @@ class Simulation {
   // The real particles of every rank on rank 0, in id order (a serial run: a copy of the reals
   // in their own order); empty on the other ranks.
   ParticleSet<Dim> gathered() const;
+  // The signal velocity of each real particle at the last evaluation, which the first bins of
+  // individual time steps read: a restart file keeps them, and a restart gives them back
+  // (restore_signal_velocities throws std::invalid_argument unless there is one per real).
+  std::span<const double> signal_velocities() const;
+  void restore_signal_velocities(std::vector<double> v_sig);
   // This rank's block of the id order (DomainDecomposition::id_block), for a snapshot the ranks
   // write together; a serial run's block is a copy of its reals, rows [0, n_real).
   IdBlock<Dim> id_block() const;
@@ -177,8 +183,9 @@ class Simulation {
   // Individual time steps (simulation_individual.cpp): a timeline from now to t_stop, and one
   // step on it.
   void open_timeline(double t_stop);
-  // The limiter over the reals marked in ending_, which begin a step at tick `now`.
-  void limit_bins(Tick now);
+  // The limiter over the reals marked in ending_, which begin a step at tick `now`, against
+  // their neighbours in `list`.
+  void limit_bins(Tick now, const NeighbourList& list);
   StepReport individual_step(double t_stop);
   void evaluate(double dt_since_previous, StepReport& report);
   void rebuild(StepReport& report);
@@ -206,6 +213,7 @@ class Simulation {
   std::vector<std::uint32_t> active_;  // the reals the evaluation updates (individual steps)
   std::vector<double> dt_each_;        // and each one's time since its previous evaluation
   std::vector<std::uint32_t> asleep_;  // the reals in mid-step (individual steps)
+  NeighbourList start_list_;           // the limiter's neighbours at the start of a timeline
   DensityWorkspace<Dim> density_work_;
   ForceWorkspace<Dim> force_work_;
   std::optional<DomainDecomposition<Dim>> domain_;
