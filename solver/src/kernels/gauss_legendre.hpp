@@ -1,5 +1,6 @@
 #pragma once
-// Gauss-Legendre quadrature for building the curvilinear kernel tables (solver/ links no GSL).
+// Gauss-Legendre quadrature for the curvilinear kernel tables and the kernel tests (solver/ links
+// no GSL).
 // An n-point rule is exact for polynomials of degree <= 2n - 1, so a polynomial piece of a kernel
 // profile is integrated exactly up to round-off.
 

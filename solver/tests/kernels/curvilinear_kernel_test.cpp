@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "support/gauss_legendre.hpp"
+#include "kernels/gauss_legendre.hpp"
 #include <gtest/gtest.h>
 
 #include <shockbench/solver/kernels/curvilinear_kernel.hpp>
@@ -25,7 +25,7 @@ namespace {
 using shockbench::testing::close_abs;
 
 constexpr double pi = std::numbers::pi;
-const testing::GaussLegendre<16> gauss;
+const kernels::GaussLegendre<16> gauss;
 
 // A smoothing length that is not 1, so a wrong power of h shows.
 constexpr double h = 0.37;

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "support/gauss_legendre.hpp"
+#include "kernels/gauss_legendre.hpp"
 #include <gtest/gtest.h>
 
 #include <shockbench/solver/kernels/kernel.hpp>
@@ -23,7 +23,7 @@ using shockbench::testing::close_rel;
 
 // 16 points per polynomial piece: exact for degree <= 31; the integrands below have degree
 // <= 15 (Wendland C6 in 3D: degree 11 times r^4).
-const testing::GaussLegendre<16> gauss;
+const kernels::GaussLegendre<16> gauss;
 
 // Surface of the unit sphere in d dimensions: 2, 2 pi, 4 pi.
 constexpr double unit_surface(int dim) {

@@ -10,6 +10,14 @@
 
 namespace shockbench::solver {
 
+// Reorders one per-particle column like the particles: entry k becomes the old entry order[k].
+template <typename T>
+void permute_column(std::vector<T>& values, std::span<const std::size_t> order) {
+  std::vector<T> out(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = values[order[k]];
+  values.swap(out);
+}
+
 template <int Dim>
 struct IntegratorScratch {
   std::vector<Vec<Dim>> x0, v0;
@@ -18,22 +26,14 @@ struct IntegratorScratch {
   // Reorders every column that holds one value per real particle (n_real) like the particles:
   // entry k becomes the old entry order[k].
   void follow(std::span<const std::size_t> order, std::size_t n_real) {
-    if (x0.size() == n_real) permute(x0, order);
-    if (v0.size() == n_real) permute(v0, order);
-    if (u0.size() == n_real) permute(u0, order);
+    if (x0.size() == n_real) permute_column(x0, order);
+    if (v0.size() == n_real) permute_column(v0, order);
+    if (u0.size() == n_real) permute_column(u0, order);
   }
   void clear() {
     x0.clear();
     v0.clear();
     u0.clear();
-  }
-
- private:
-  template <typename T>
-  static void permute(std::vector<T>& values, std::span<const std::size_t> order) {
-    std::vector<T> out(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) out[k] = values[order[k]];
-    values.swap(out);
   }
 };
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <shockbench/solver/core/vector.hpp>
+#include <shockbench/solver/stepping/integrator_scratch.hpp>
 #include <shockbench/solver/stepping/time_bins.hpp>
 
 namespace shockbench::solver {
@@ -55,20 +56,12 @@ struct Timeline {
   // Reorders every column like the particles (entry k becomes the old entry order[k]).
   void follow(std::span<const std::size_t> order) {
     if (bin.size() != order.size()) return;
-    permute(bin, order);
-    permute(begin, order);
-    permute(v_half, order);
-    permute(a_begin, order);
-    permute(u_half, order);
-    permute(dudt_begin, order);
-  }
-
- private:
-  template <typename T>
-  static void permute(std::vector<T>& values, std::span<const std::size_t> order) {
-    std::vector<T> out(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) out[k] = values[order[k]];
-    values.swap(out);
+    permute_column(bin, order);
+    permute_column(begin, order);
+    permute_column(v_half, order);
+    permute_column(a_begin, order);
+    permute_column(u_half, order);
+    permute_column(dudt_begin, order);
   }
 };
 
