@@ -467,7 +467,7 @@
   absolute: true
   max: 0.02
   reason: "individual time steps with the limiter and the wake-up: the blast front within 2% of the exact radius, as with global steps"
-  measured: 0.00329
+  measured: 0.00326
   commit: aec2cf5
 
 - id: sedov-3d-energy-32-individual
@@ -479,7 +479,7 @@
   metric: energy
   max: 1.0e-3
   reason: "individual time steps, neighbours at most a factor 2 apart (Phantom's limiter): the global run's bound, checked where every step has ended"
-  measured: 8.27e-06
+  measured: 0.0001245
   commit: aec2cf5
 
 - id: sedov-2d-shock-radius-128-individual
@@ -492,7 +492,7 @@
   absolute: true
   max: 0.02
   reason: "individual time steps (default limiter): the blast front within 2% of the exact radius, as with global steps"
-  measured: 0.0147
+  measured: 0.01467
   commit: aec2cf5
 
 - id: noh-2d-post-shock-density-100-individual
@@ -505,7 +505,7 @@
   absolute: true
   max: 0.05
   reason: "individual time steps (default limiter): mean density between 3h and the shock within 5% of 16 (Noh 1987), as with global steps"
-  measured: 0.0395
+  measured: 0.03951
   commit: aec2cf5
 
 - id: noh-2d-post-shock-density-100
