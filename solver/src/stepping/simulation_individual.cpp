@@ -18,12 +18,11 @@
 namespace shockbench::solver {
 namespace {
 
-// The particle's own step: the criteria of the global step (time_step.hpp), for one particle.
+// The particle's own step: the criteria of the global step, for one particle.
 template <int Dim>
 double own_step(const ParticleSet<Dim>& p, std::size_t i, double v_sig, const Scheme& s) {
-  const double courant = s.cfl * p.h[i] / v_sig;
-  const double force = s.force_factor * std::sqrt(p.h[i] / p.a[i].norm());
-  return std::min(courant, force);
+  const ParticleStep step = particle_step(p, i, v_sig, s);
+  return std::min(step.courant, step.force);
 }
 
 }  // namespace
@@ -75,7 +74,6 @@ void Simulation<Dim>::open_timeline(double t_stop) {
     tl.dt_max *= 0.5;
     ++halvings;
   }
-  tl.origin = state_.time;
   tl.t_end = t_stop;
   tl.tick = 0;
   tl.end_tick = ticks_per_step(0) << halvings;

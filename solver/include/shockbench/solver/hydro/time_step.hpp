@@ -31,6 +31,17 @@ struct TimeStep {
   double force_dt = std::numeric_limits<double>::infinity();
 };
 
+// The two criteria for one particle, given its signal velocity.
+struct ParticleStep {
+  double courant, force;
+};
+template <int Dim>
+ParticleStep particle_step(const ParticleSet<Dim>& p, std::size_t i, double v_sig,
+                           const Scheme& s) {
+  return {s.cfl * p.h[i] / v_sig,
+          s.force_factor * std::sqrt(p.h[i] / p.a[i].norm())};  // +inf for a = 0
+}
+
 template <int Dim>
 TimeStep time_step(const ParticleSet<Dim>& p, std::size_t n_active, std::span<const double> v_sig,
                    const Scheme& s) {
@@ -40,15 +51,13 @@ TimeStep time_step(const ParticleSet<Dim>& p, std::size_t n_active, std::span<co
   TimeStep out;
   std::size_t courant_particle = 0, force_particle = 0;
   for (std::size_t i = 0; i < n_active; ++i) {
-    const double courant = s.cfl * p.h[i] / v_sig[i];
-    if (courant < out.courant_dt) {
-      out.courant_dt = courant;
+    const ParticleStep step = particle_step(p, i, v_sig[i], s);
+    if (step.courant < out.courant_dt) {
+      out.courant_dt = step.courant;
       courant_particle = i;
     }
-    const double a = p.a[i].norm();
-    const double force = s.force_factor * std::sqrt(p.h[i] / a);  // +inf for a = 0
-    if (force < out.force_dt) {
-      out.force_dt = force;
+    if (step.force < out.force_dt) {
+      out.force_dt = step.force;
       force_particle = i;
     }
   }

@@ -1,6 +1,6 @@
 #pragma once
 // The state of individual time steps between two synchronisation points (time_bins.hpp,
-// docs/individual-time-steps.md): where the timeline began, its longest step, the current tick,
+// docs/individual-time-steps.md): its longest step and end, the current and the next tick,
 // and per real particle its bin, the tick its step began at, and the values the kicks of that
 // step use (the half-step velocity and energy, and the rates at its start). At a
 // synchronisation point every step has ended and nothing here is needed: a restart from a
@@ -20,7 +20,6 @@ namespace shockbench::solver {
 template <int Dim>
 struct Timeline {
   bool open = false;    // between the first step after a sync point and the next one
-  double origin = 0.0;  // the time of tick 0
   double dt_max = 0.0;  // the step of bin 0
   double t_end = 0.0;   // the synchronisation point the timeline ends at
   Tick tick = 0;        // now
