@@ -482,6 +482,42 @@
   measured: 0.0001245
   commit: aec2cf5
 
+- id: sedov-3d-momentum-32-individual
+  case: sedov
+  dim: 3
+  resolution: 32
+  set: ["Run:timesteps=individual", "Run:bin_limit=1"]
+  quantity: conservation
+  metric: momentum
+  max: 1.0e-12
+  reason: "periodic box, individual time steps: every pair kicked by equal and opposite impulses whatever the two bins (pair kicks), so round-off"
+  measured: 0
+  commit: aec2cf5
+
+- id: sedov-2d-energy-128-individual
+  case: sedov
+  dim: 2
+  resolution: 128
+  set: ["Run:timesteps=individual"]
+  quantity: conservation
+  metric: energy
+  max: 1.0e-3
+  reason: "individual time steps (default limiter): the global run's bound, checked where every step has ended"
+  measured: 0
+  commit: aec2cf5
+
+- id: sedov-2d-momentum-128-individual
+  case: sedov
+  dim: 2
+  resolution: 128
+  set: ["Run:timesteps=individual"]
+  quantity: conservation
+  metric: momentum
+  max: 1.0e-12
+  reason: "periodic box, individual time steps: every pair kicked by equal and opposite impulses whatever the two bins (pair kicks), so round-off"
+  measured: 0
+  commit: aec2cf5
+
 - id: sedov-2d-shock-radius-128-individual
   case: sedov
   dim: 2

@@ -19,6 +19,7 @@
 #include <shockbench/solver/core/scheme.hpp>
 #include <shockbench/solver/hydro/forces.hpp>
 #include <shockbench/solver/hydro/hydro_pair.hpp>
+#include <shockbench/solver/hydro/pair_kicks.hpp>
 #include <shockbench/solver/hydro/smoothing_length.hpp>
 #include <shockbench/solver/hydro/switches.hpp>
 #include <shockbench/solver/neighbours/minimum_image.hpp>
@@ -117,6 +118,9 @@ struct PairBuffer {
     visc_scale,
     p,
     u,
+    closing,  // individual time steps: the pair's kick weights less the row's own
+    opening,
+    own_step,  // 1: the pair's next kick ends the row's next step (a revision: the change)
     count
   };
   // The SIMD width the pair loops are padded to. A half row holds about 9 interacting pairs (a
@@ -145,6 +149,9 @@ struct PairBuffer {
       field(v_dot_x)[k] = 0.0;
       field(m)[k] = 0.0;
       field(c)[k] = 0.0;
+      field(closing)[k] = 0.0;
+      field(opening)[k] = 0.0;
+      field(own_step)[k] = 0.0;
     }
     return end;
   }
@@ -154,6 +161,14 @@ struct PairBuffer {
 template <int Dim>
 struct PairBuffers {
   std::vector<PairBuffer<Dim>> buffers;
+};
+
+// A row's own kick weights (pair_kicks.hpp), which its rates are kicked with whole: the pair
+// kicks add the difference. A revision weighs every pair by itself.
+struct OwnWeights {
+  double closing = 0.0;
+  double opening = 0.0;
+  bool revision = false;
 };
 
 // The columns of a PairBuffer, each a constant offset from one pointer (held in a local, so
@@ -171,6 +186,9 @@ struct PairColumns {
   double* r2() const { return column(F::r2); }
   double* v_dot_x() const { return column(F::v_dot_x); }
   double* h() const { return column(F::h); }
+  double* closing() const { return column(F::closing); }
+  double* opening() const { return column(F::opening); }
+  double* own_step() const { return column(F::own_step); }
 
   // Collects the candidates of particle a that interact with it (|x_ab| < support max(h_a,
   // h_b), x_ab != 0) into slots 0..n-1 and returns n; at most kChunk candidates. Branch-free
@@ -179,10 +197,15 @@ struct PairColumns {
   // test in no predictable order; a branch on it mispredicted so often that this copy loop cost
   // more than the SIMD sum after it. The lines of the candidates a few ahead are prefetched
   // (they lie scattered over a few cell rows).
-  template <bool Conduction, typename Separation>
+  //
+  // Clocked (individual time steps, pair_kicks.hpp): each slot also gets the pair's closing and
+  // opening weights less the row's own, and a row that is not evaluated (`row.evaluated` false)
+  // keeps only its evaluated partners. A revision (own.revision) has only its opening weight.
+  template <bool Conduction, bool Clocked = false, typename Separation>
   std::size_t collect(const ForceSource<Dim>& a, std::span<const std::uint32_t> candidates,
                       std::span<const ForceSource<Dim>> src, const Separation& separation,
-                      double support2) const {
+                      double support2, const PairClock* clocks = nullptr,
+                      const PairClock& row = PairClock{}, const OwnWeights& own = {}) const {
     std::size_t n = 0;
     const std::size_t count = candidates.size();
     double* const col = base;
@@ -198,8 +221,22 @@ struct PairColumns {
       const Vec<Dim> x_ab = separation(a.x, b.x);
       const double r2_ab = x_ab.squaredNorm();
       const double h_max = std::max(a.side.h, b.side.h);
-      const bool interacts = (r2_ab < support2 * h_max * h_max) & (r2_ab != 0.0);
+      bool interacts = (r2_ab < support2 * h_max * h_max) & (r2_ab != 0.0);
       double* const slot = col + n;
+      if constexpr (Clocked) {
+        const PairClock& other = clocks[j];
+        if (own.revision) {
+          slot[F::closing * S] = 0.0;
+          slot[F::opening * S] = pair_revision_weight(row, other);
+          slot[F::own_step * S] =
+              (other.revised >= row.revised ? 1.0 : 0.0) - (other.next >= row.next ? 1.0 : 0.0);
+        } else {
+          interacts = interacts & (row.evaluated | other.evaluated);
+          slot[F::closing * S] = pair_closing_weight(row, other) - own.closing;
+          slot[F::opening * S] = pair_opening_weight(row, other) - own.opening;
+          slot[F::own_step * S] = other.next >= row.next ? 1.0 : 0.0;
+        }
+      }
       for (int d = 0; d < Dim; ++d) slot[d * S] = x_ab[d];
       slot[F::r2 * S] = r2_ab;
       slot[F::v_dot_x * S] = (a.v - b.v).dot(x_ab);
@@ -245,11 +282,15 @@ struct PairColumns {
 
 // The gather loop for one compile-time formulation: per particle, collect the neighbours within
 // support max(h_a, h_b) into the buffer (scalar), then sum pair_interaction over them (SIMD).
-template <typename K, typename Form, int Dim, typename Separation>
+//
+// Clocked (individual time steps): the rows also sum their pair kicks into kick_v, kick_u
+// (forces.hpp); a row that is not evaluated writes nothing else.
+template <typename K, typename Form, int Dim, bool Clocked = false, typename Separation>
 void force_gather(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourList& list,
                   const Separation& separation, const PairCoefficients& coefficients,
                   std::span<const ForceSource<Dim>> src, std::span<double> v_sig,
-                  std::vector<PairBuffer<Dim>>& buffers, std::span<const std::uint32_t> only) {
+                  std::vector<PairBuffer<Dim>>& buffers, std::span<const std::uint32_t> only,
+                  ForceWorkspace<Dim>* kicks = nullptr) {
   using F = PairBuffer<Dim>;
   const auto count = static_cast<std::ptrdiff_t>(only.empty() ? n_active : only.size());
   const double support2 = K::support * K::support;
@@ -262,20 +303,49 @@ void force_gather(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourList
     for (std::ptrdiff_t k = 0; k < count; ++k) {
       const std::size_t i = only.empty() ? std::size_t(k) : only[std::size_t(k)];
       const ForceSource<Dim>& a = src[i];
-      const auto neighbours = list.of(i);
+      std::span<const std::uint32_t> neighbours = list.of(i);
       const PairSide sa = a.side;
       double a0 = 0.0, a1 = 0.0, a2 = 0.0, du_dt = 0.0, v_max = sa.c;
+      double c0 = 0.0, c1 = 0.0, c2 = 0.0, c_du = 0.0, o0 = 0.0, o1 = 0.0, o2 = 0.0, o_du = 0.0;
+      double s0 = 0.0, s1 = 0.0, s2 = 0.0, s_du = 0.0;
+      PairClock row;
+      OwnWeights own;
+      if constexpr (Clocked) {
+        row = kicks->clocks[i];
+        own.revision = kicks->revising;
+        if (!kicks->marked[i]) {
+          // Only the marked partners count: picked by a flag, before any neighbour is read.
+          if (buffer.index.size() < neighbours.size()) buffer.index.resize(2 * neighbours.size());
+          std::uint32_t* const kept = buffer.index.data();
+          std::size_t n_kept = 0;
+          for (const std::uint32_t j : neighbours) {
+            kept[n_kept] = j;
+            n_kept += kicks->marked[j];
+          }
+          neighbours = std::span<const std::uint32_t>(kept, n_kept);
+        }
+        if (row.evaluated && !own.revision) {
+          own.closing = pair_closing_weight(row, far_clock());
+          own.opening = pair_opening_weight(row, far_clock());
+        }
+      }
       for (std::size_t first = 0; first < neighbours.size(); first += F::kChunk) {
         const auto chunk =
             neighbours.subspan(first, std::min(F::kChunk, neighbours.size() - first));
-        std::size_t n = col.template collect<Form::conduction>(a, chunk, src, separation, support2);
+        std::size_t n = col.template collect<Form::conduction, Clocked>(
+            a, chunk, src, separation, support2, Clocked ? kicks->clocks.data() : nullptr, row,
+            own);
         n = buffer.pad(n, 4.0 * support2 * a.side.h * a.side.h);
         const double* d0 = col.dx(0);
         const double* d1 = col.dx(1);
         const double* d2 = col.dx(2);
         const double* r2s = col.r2();
         const double* v_dot_xs = col.v_dot_x();
-#pragma omp simd reduction(+ : a0, a1, a2, du_dt) reduction(max : v_max)
+        const double* wc = col.closing();
+        const double* wo = col.opening();
+        const double* ws = col.own_step();
+#pragma omp simd reduction(+ : a0, a1, a2, du_dt, c0, c1, c2, c_du, o0, o1, o2, o_du, s0, s1, s2, \
+                               s_du) reduction(max : v_max)
         for (std::size_t k = 0; k < n; ++k) {
           const PairSide sb = col.template side<Form::conduction>(k);
           const PairScalars s =
@@ -285,7 +355,49 @@ void force_gather(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourList
           if constexpr (Dim > 2) a2 -= s.radial * d2[k];
           du_dt += s.du_dt;
           v_max = std::max(v_max, s.v_sig);
+          if constexpr (Clocked) {
+            const double close = s.radial * wc[k];
+            const double open = s.radial * wo[k];
+            c0 -= close * d0[k];
+            o0 -= open * d0[k];
+            if constexpr (Dim > 1) c1 -= close * d1[k];
+            if constexpr (Dim > 1) o1 -= open * d1[k];
+            if constexpr (Dim > 2) c2 -= close * d2[k];
+            if constexpr (Dim > 2) o2 -= open * d2[k];
+            c_du += s.du_dt * wc[k];
+            o_du += s.du_dt * wo[k];
+            const double kept = s.radial * ws[k];
+            s0 -= kept * d0[k];
+            if constexpr (Dim > 1) s1 -= kept * d1[k];
+            if constexpr (Dim > 2) s2 -= kept * d2[k];
+            s_du += s.du_dt * ws[k];
+          }
         }
+      }
+      if constexpr (Clocked) {
+        Vec<Dim> close, open;
+        close[0] = c0;
+        open[0] = o0;
+        if constexpr (Dim > 1) close[1] = c1;
+        if constexpr (Dim > 1) open[1] = o1;
+        if constexpr (Dim > 2) close[2] = c2;
+        if constexpr (Dim > 2) open[2] = o2;
+        kicks->close_v[i] = close;
+        kicks->open_v[i] = open;
+        kicks->close_u[i] = c_du;
+        kicks->open_u[i] = o_du;
+        if (!row.evaluated) continue;
+        Vec<Dim> self;
+        self[0] = s0;
+        if constexpr (Dim > 1) self[1] = s1;
+        if constexpr (Dim > 2) self[2] = s2;
+        if (kicks->revising) {  // the change of the set kicked on its own step
+          kicks->own_step_a[i] += self;
+          kicks->own_step_dudt[i] += s_du;
+          continue;
+        }
+        kicks->own_step_a[i] = self;
+        kicks->own_step_dudt[i] = s_du;
       }
       Vec<Dim> acc;
       acc[0] = a0;
@@ -380,6 +492,16 @@ void force_symmetric(ParticleSet<Dim>& p, std::size_t n_active, const NeighbourL
   }
 }
 
+template <int Dim>
+void reset_kicks(ForceWorkspace<Dim>& work, std::size_t n) {
+  work.close_v.assign(n, Vec<Dim>::Zero());
+  work.open_v.assign(n, Vec<Dim>::Zero());
+  work.close_u.assign(n, 0.0);
+  work.open_u.assign(n, 0.0);
+  work.own_step_a.resize(n);
+  work.own_step_dudt.resize(n);
+}
+
 template <typename K, int Dim>
 void force_loop(ParticleSet<Dim>& particles, std::size_t n_active, const NeighbourList& list,
                 const Box<Dim>& box, const Scheme& scheme, ForceWorkspace<Dim>& work,
@@ -391,13 +513,25 @@ void force_loop(ParticleSet<Dim>& particles, std::size_t n_active, const Neighbo
   if (!work.pairs) work.pairs = std::make_unique<PairBuffers<Dim>>();
   std::vector<PairBuffer<Dim>>& buffers = work.pairs->buffers;
   work.v_sig.resize(n_active);
+  if (work.pair_kicks) {
+    if (work.clocks.size() != particles.size())
+      throw std::invalid_argument("forces: a clock for every particle, ghosts included");
+    reset_kicks(work, n_active);
+  }
   const PairCoefficients coefficients = PairCoefficients::from(scheme);
   const bool symmetric = only.empty()
                          && (work.sweep == PairSweep::symmetric
                              || (work.sweep == PairSweep::automatic && omp_get_max_threads() == 1));
   with_separation(box, [&](const auto& separation) {
     with_formulation(scheme, [&]<typename Form>() {
-      if (symmetric) {
+      if (work.pair_kicks) {
+        const std::span<const ForceSource<Dim>> sources(work.source);
+        force_gather<K, Form, Dim, true>(particles, n_active, list, separation, coefficients,
+                                         sources, work.v_sig, buffers, only, &work);
+        if (!work.passive.empty())
+          force_gather<K, Form, Dim, true>(particles, n_active, list, separation, coefficients,
+                                           sources, work.v_sig, buffers, work.passive, &work);
+      } else if (symmetric) {
         buffers.resize(std::max<std::size_t>(buffers.size(), 1));
         force_symmetric<K, Form, Dim>(particles, n_active, list, separation, coefficients,
                                       std::span<const ForceSource<Dim>>(work.source), work.v_sig,
@@ -409,6 +543,29 @@ void force_loop(ParticleSet<Dim>& particles, std::size_t n_active, const Neighbo
       }
     });
   });
+}
+
+// The revision of the pair kicks (revise_pair_kicks): the gather loop over `rows` on the
+// sources of the last pass.
+template <typename K, int Dim>
+void revision_loop(ParticleSet<Dim>& particles, std::size_t n_active, const NeighbourList& list,
+                   const Box<Dim>& box, const Scheme& scheme, ForceWorkspace<Dim>& work,
+                   std::span<const std::uint32_t> rows) {
+  if (work.clocks.size() != particles.size() || work.source.size() != particles.size())
+    throw std::invalid_argument("revise_pair_kicks: the clocks and sources of every particle");
+  if (rows.empty()) return;
+  if (!work.pairs) work.pairs = std::make_unique<PairBuffers<Dim>>();
+  reset_kicks(work, n_active);
+  const PairCoefficients coefficients = PairCoefficients::from(scheme);
+  work.revising = true;
+  with_separation(box, [&](const auto& separation) {
+    with_formulation(scheme, [&]<typename Form>() {
+      force_gather<K, Form, Dim, true>(particles, n_active, list, separation, coefficients,
+                                       std::span<const ForceSource<Dim>>(work.source), work.v_sig,
+                                       work.pairs->buffers, rows, &work);
+    });
+  });
+  work.revising = false;
 }
 
 }  // namespace shockbench::solver

@@ -28,7 +28,18 @@ ForceWorkspace<Dim>::ForceWorkspace(const ForceWorkspace& other)
     : source(other.source),
       v_sig(other.v_sig),
       pairs(other.pairs ? std::make_unique<PairBuffers<Dim>>(*other.pairs) : nullptr),
-      sweep(other.sweep) {}
+      sweep(other.sweep),
+      clocks(other.clocks),
+      marked(other.marked),
+      pair_kicks(other.pair_kicks),
+      revising(other.revising),
+      passive(other.passive),
+      close_v(other.close_v),
+      open_v(other.open_v),
+      close_u(other.close_u),
+      open_u(other.open_u),
+      own_step_a(other.own_step_a),
+      own_step_dudt(other.own_step_dudt) {}
 template <int Dim>
 ForceWorkspace<Dim>::ForceWorkspace(ForceWorkspace&& other) noexcept = default;
 template <int Dim>
@@ -51,6 +62,15 @@ void compute_forces(ParticleSet<Dim>& particles, std::size_t n_active, const Nei
   });
 }
 
+template <int Dim>
+void revise_pair_kicks(ParticleSet<Dim>& particles, std::size_t n_active, const NeighbourList& list,
+                       const Box<Dim>& box, const Scheme& scheme, ForceWorkspace<Dim>& work,
+                       std::span<const std::uint32_t> rows) {
+  with_kernel<Dim>(scheme.kernel, [&]<typename K>() {
+    revision_loop<K, Dim>(particles, n_active, list, box, scheme, work, rows);
+  });
+}
+
 #define SHOCKBENCH_INSTANTIATE(D)                                                                  \
   template DensityReport compute_density<D>(ParticleSet<D>&, std::size_t, const NeighbourList&,    \
                                             std::span<const double>, const Box<D>&, const Scheme&, \
@@ -58,6 +78,9 @@ void compute_forces(ParticleSet<Dim>& particles, std::size_t n_active, const Nei
   template void compute_forces<D>(ParticleSet<D>&, std::size_t, const NeighbourList&,              \
                                   const Box<D>&, const Scheme&, ForceWorkspace<D>&,                \
                                   std::span<const std::uint32_t>);                                 \
+  template void revise_pair_kicks<D>(ParticleSet<D>&, std::size_t, const NeighbourList&,           \
+                                     const Box<D>&, const Scheme&, ForceWorkspace<D>&,             \
+                                     std::span<const std::uint32_t>);                              \
   template struct ForceWorkspace<D>;
 SHOCKBENCH_INSTANTIATE(1)
 SHOCKBENCH_INSTANTIATE(2)

@@ -340,6 +340,7 @@ void Simulation<Dim>::evaluate(double dt_since_previous, StepReport& report) {
   update_switches(particles_, n_real_, dt_since_previous, scheme_, only, dt_each);
   if (domain_) domain_->refresh_halo(particles_, n_real_, HaloFields::evaluated);  // force pass
   blocks_.update(particles_, eval_time_);
+  prepare_pair_kicks();
   compute_forces(particles_, n_real_, lists_.list(), box, scheme_, force_work_, only);
   if (!only.empty()) return;  // the time steps are the particles' own (individual_step)
   TimeStep ts = time_step(particles_, n_real_, force_work_.v_sig, scheme_);

@@ -63,6 +63,13 @@ void Simulation<Dim>::limit_bins(Tick now, const NeighbourList& list) {
 }
 
 template <int Dim>
+Vec<Dim> Simulation<Dim>::drift_momentum() const {
+  Vec<Dim> total = Vec<Dim>::Zero();
+  for (std::size_t i = 0; i < n_real_; ++i) total += particles_.m[i] * timeline_.v_half[i];
+  return total;
+}
+
+template <int Dim>
 void Simulation<Dim>::open_timeline(double t_stop) {
   Timeline<Dim>& tl = timeline_;
   const double span = t_stop - state_.time;
@@ -76,6 +83,7 @@ void Simulation<Dim>::open_timeline(double t_stop) {
   }
   tl.t_end = t_stop;
   tl.tick = 0;
+  tl.next = 0;
   tl.end_tick = ticks_per_step(0) << halvings;
   tl.resize(n_real_);
   std::fill(tl.begin.begin(), tl.begin.end(), Tick{0});
@@ -92,14 +100,85 @@ void Simulation<Dim>::open_timeline(double t_stop) {
   cells.neighbours(start_list_);
   ending_.assign(n_real_, 1);  // everyone begins now
   limit_bins(0, start_list_);
+  // The opening kick is the finest step's for everyone: the two sides of every pair get the
+  // same, and the pair's first kick corrects it to the pair's own interval (pair_kicks.hpp).
+  int finest = 0;
+  for (std::size_t i = 0; i < n_real_; ++i) finest = std::max(finest, int(tl.bin[i]));
+  const double first = step_of(finest, tl.dt_max);
   for (std::size_t i = 0; i < n_real_; ++i) {
-    const double dt = step_of(tl.bin[i], tl.dt_max);
+    tl.assumed[i] = ticks_per_step(finest);
+    tl.planned[i] = tl.end[i] = ticks_per_step(tl.bin[i]);
+    tl.woken[i] = Timeline<Dim>::kNever;
     tl.a_begin[i] = particles_.a[i];
     tl.dudt_begin[i] = particles_.dudt[i];
-    tl.v_half[i] = particles_.v[i] + 0.5 * dt * particles_.a[i];  // opening half-kick
-    tl.u_half[i] = particles_.u[i] + 0.5 * dt * particles_.dudt[i];
+    tl.a_other[i] = Vec<Dim>::Zero();
+    tl.dudt_other[i] = 0.0;
+    tl.last_kick[i] = 0;
+    tl.v_half[i] = particles_.v[i] + 0.5 * first * particles_.a[i];  // opening half-kick
+    tl.u_half[i] = particles_.u[i] + 0.5 * first * particles_.dudt[i];
   }
+  if (blocks_.box().bounded())
+    ledger_.add_impulse(drift_momentum() - total_momentum(particles_, n_real_));
   tl.open = true;
+}
+
+template <int Dim>
+void Simulation<Dim>::prepare_pair_kicks() {
+  force_work_.pair_kicks = false;
+  force_work_.passive.clear();
+  if (!timeline_.open) return;
+  force_work_.pair_kicks = !timeline_.fill_clocks(n_real_, particles_.size(), force_work_.clocks);
+  if (!force_work_.pair_kicks) return;
+  force_work_.marked.assign(particles_.size(), 0);
+  for (std::size_t i = 0; i < n_real_; ++i) force_work_.marked[i] = force_work_.clocks[i].evaluated;
+  // The reals in mid-step with a neighbour evaluated now: they take that pair's kicks.
+  const NeighbourList& list = lists_.list();
+  std::vector<std::uint8_t>& listed = listed_;
+  listed.assign(n_real_, 0);
+  for (const std::uint32_t i : active_) {
+    for (const std::uint32_t j : list.of(i))
+      if (j < n_real_ && !force_work_.marked[j]) listed[j] = 1;
+  }
+  for (std::size_t j = 0; j < n_real_; ++j)
+    if (listed[j]) force_work_.passive.push_back(static_cast<std::uint32_t>(j));
+}
+
+template <int Dim>
+void Simulation<Dim>::revise_kicks() {
+  // The pairs kicked now took the next interval their evaluated member assumed; where the new bin
+  // or a wake-up made it another, they are kicked again by the difference, with the same rates.
+  Timeline<Dim>& tl = timeline_;
+  std::vector<PairClock>& clocks = force_work_.clocks;
+  std::vector<std::uint8_t>& revised = listed_;
+  revised.assign(n_real_, 0);
+  bool any = false;
+  for (std::size_t i = 0; i < n_real_; ++i) {
+    if (!ending_[i]) continue;
+    clocks[i].revised = tl.since_next(tl.end[i]);
+    if (clocks[i].revised != clocks[i].next) {
+      revised[i] = 1;
+      any = true;
+    }
+  }
+  if (!any) return;
+  // The rows: the revised and their neighbours (the lists are symmetric), marked 2.
+  const NeighbourList& list = lists_.list();
+  for (std::size_t i = 0; i < n_real_; ++i) {
+    if (revised[i] != 1) continue;
+    for (const std::uint32_t j : list.of(i))
+      if (j < n_real_ && !revised[j]) revised[j] = 2;
+  }
+  revision_rows_.clear();
+  force_work_.marked.assign(particles_.size(), 0);
+  for (std::size_t i = 0; i < n_real_; ++i) {
+    if (revised[i]) revision_rows_.push_back(static_cast<std::uint32_t>(i));
+    force_work_.marked[i] = revised[i] == 1;
+  }
+  revise_pair_kicks(particles_, n_real_, list, blocks_.box(), scheme_, force_work_, revision_rows_);
+  for (const std::uint32_t i : revision_rows_) {
+    tl.v_half[i] += force_work_.open_v[i];
+    tl.u_half[i] += force_work_.open_u[i];
+  }
 }
 
 template <int Dim>
@@ -119,11 +198,12 @@ StepReport Simulation<Dim>::individual_step(double t_stop) {
   }
   auto& p = particles_;
   Tick next = tl.end_tick;
-  for (std::size_t i = 0; i < n_real_; ++i) next = std::min(next, tl.end_of(i));
+  for (std::size_t i = 0; i < n_real_; ++i) next = std::min(next, tl.end[i]);
   const double dt = double(next - tl.tick) * tl.tick_time();
+  const double tt = tl.tick_time();
   const bool last = next == tl.end_tick;
 
-  // Drift everyone with the half-step velocity; walls reflect it.
+  // Drift everyone with the velocity of its kicks so far; walls reflect it.
   for (std::size_t i = 0; i < n_real_; ++i) {
     p.v[i] = tl.v_half[i];
     p.x[i] += dt * p.v[i];
@@ -131,20 +211,24 @@ StepReport Simulation<Dim>::individual_step(double t_stop) {
   const Vec<Dim> before = total_momentum(p, n_real_);
   report.reflections = blocks_.reflect(p, n_real_);
   if (report.reflections > 0) ledger_.add_impulse(total_momentum(p, n_real_) - before);
-  const Vec<Dim> force_old = total_force(p, n_real_);
-  // Predicted v and u at the new tick, for the evaluation (a step that ends now: its full step).
-  // A particle in mid-step is not evaluated: its density follows its velocity divergence, and
-  // its pressure the predicted density and energy, for the neighbours that read them.
+  // Predicted v and u at the new tick, for the evaluation: the drift velocity holds the opening
+  // kick its step assumed, so the rates of the start of the step carry it from the middle of
+  // that assumed step to now. A particle in mid-step is not evaluated: its density follows its
+  // velocity divergence, and its pressure the predicted density and energy, for the neighbours
+  // that read them.
   asleep_.clear();
   for (std::size_t i = 0; i < n_real_; ++i) {
     tl.v_half[i] = p.v[i];
-    const double own = step_of(tl.bin[i], tl.dt_max);
-    const bool ends = tl.end_of(i) == next;
-    const double since_middle =
-        ends ? 0.5 * own : double(next - tl.begin[i]) * tl.tick_time() - 0.5 * own;
+    const double taken = double(next - tl.begin[i]) * tt;
+    const double since_middle = taken - 0.5 * double(tl.assumed[i] - tl.begin[i]) * tt;
     p.v[i] = tl.v_half[i] + since_middle * tl.a_begin[i];
     p.u[i] = tl.u_half[i] + since_middle * tl.dudt_begin[i];
-    if (!ends) {
+    if (tl.dudt_other[i] != 0.0 || tl.a_other[i] != Vec<Dim>::Zero()) {
+      const double pending = 0.5 * double(next - tl.last_kick[i]) * tt;
+      p.v[i] += pending * tl.a_other[i];
+      p.u[i] += pending * tl.dudt_other[i];
+    }
+    if (tl.end[i] != next) {
       p.rho[i] *= std::exp(-p.div_v[i] * dt);
       asleep_.push_back(static_cast<std::uint32_t>(i));
     }
@@ -154,58 +238,104 @@ StepReport Simulation<Dim>::individual_step(double t_stop) {
   advance_alpha(p, n_real_, dt, scheme_);
   eval_time_ = last ? t_stop : state_.time + dt;  // the clock of a global step, for the same bits
   evaluate(dt, report);  // may sort the reals: the timeline's columns follow
-  ledger_.add_impulse(0.5 * dt * (force_old + total_force(p, n_real_)));
+  const Vec<Dim> drift_before = drift_momentum();
 
-  // Close the steps that end now, and give them their next bin.
+  // Close the steps that end now: their own pairs' kicks, the half assumed at their beginning
+  // corrected to the step taken, and the other pairs' kicks (pair_kicks.hpp). The reals in
+  // mid-step take the kicks of their pairs with those.
+  const bool paired = force_work_.pair_kicks;
   std::vector<std::uint8_t>& bin = tl.bin;
   ending_.assign(n_real_, 0);
   for (std::size_t i = 0; i < n_real_; ++i) {
-    if (tl.end_of(i) != next) continue;
+    if (tl.end[i] != next) continue;
     ending_[i] = 1;
-    const double own = step_of(bin[i], tl.dt_max);
-    p.v[i] = tl.v_half[i] + 0.5 * own * p.a[i];  // closing half-kick with the new rates
-    p.u[i] = tl.u_half[i] + 0.5 * own * p.dudt[i];
+    const double taken = double(next - tl.begin[i]) * tt;
+    const double assumed = double(tl.assumed[i] - tl.begin[i]) * tt;
+    p.v[i] = tl.v_half[i] + 0.5 * taken * p.a[i];  // closing half-kick with the new rates
+    p.u[i] = tl.u_half[i] + 0.5 * taken * p.dudt[i];
+    if (taken != assumed) {
+      p.v[i] += 0.5 * (taken - assumed) * p.a[i];
+      p.u[i] += 0.5 * (taken - assumed) * p.dudt[i];
+    }
+    if (paired) {
+      p.v[i] += force_work_.close_v[i];
+      p.u[i] += force_work_.close_u[i];
+    }
+  }
+  if (paired) {
+    for (const std::uint32_t j : force_work_.passive) {
+      tl.v_half[j] += force_work_.close_v[j] + force_work_.open_v[j];
+      tl.u_half[j] += force_work_.close_u[j] + force_work_.open_u[j];
+      tl.last_kick[j] = next;
+    }
   }
   if (!last) {
     for (std::size_t i = 0; i < n_real_; ++i) {
       if (!ending_[i]) continue;
+      tl.assumed[i] = tl.assumed_next(i);  // on the bin it had, as the pass assumed
       const double dt_own = std::min(own_step(p, i, force_work_.v_sig[i], scheme_), tl.dt_max);
       bin[i] = static_cast<std::uint8_t>(aligned_bin(bin_for(dt_own, tl.dt_max), next));
     }
     limit_bins(next, lists_.list());
-    // Wake-up: a neighbour in mid-step on a bin coarser than the limit allows ends its step now.
+    for (std::size_t i = 0; i < n_real_; ++i) {
+      if (!ending_[i]) continue;
+      tl.begin[i] = next;
+      tl.planned[i] = tl.end[i] = next + ticks_per_step(bin[i]);
+      tl.woken[i] = Timeline<Dim>::kNever;
+      const double opening = 0.5 * double(tl.assumed[i] - next) * tt;
+      tl.v_half[i] = p.v[i] + opening * p.a[i];  // opening half-kick of the next step
+      tl.u_half[i] = p.u[i] + opening * p.dudt[i];
+      if (paired) {
+        tl.v_half[i] += force_work_.open_v[i];
+        tl.u_half[i] += force_work_.open_u[i];
+      }
+    }
+    // Wake-up: a neighbour in mid-step on a bin coarser than the limit allows ends its step at
+    // the next boundary of the coarsest bin it is allowed, where its pairs' kicks are corrected
+    // to the step it took (pair_kicks.hpp).
     if (options_.wake_up) {
       for (std::size_t i = 0; i < n_real_; ++i) {
         if (ending_[i] != 1) continue;
+        const int allowed = int(bin[i]) - options_.bin_limit;
         for (const std::uint32_t j : lists_.list().of(i)) {
-          if (j >= n_real_ || ending_[j] || !must_wake(bin[j], bin[i], options_.bin_limit))
+          if (j >= n_real_ || ending_[j] == 1 || !must_wake(bin[j], bin[i], options_.bin_limit))
             continue;
-          const double planned = step_of(bin[j], tl.dt_max);
-          const double taken = double(next - tl.begin[j]) * tl.tick_time();
-          const Vec<Dim> rewind = 0.5 * (planned - taken) * tl.a_begin[j];
-          tl.v_half[j] -= rewind;  // the opening kick of the step it really took
-          p.x[j] -= taken * rewind;
-          tl.u_half[j] -= 0.5 * (planned - taken) * tl.dudt_begin[j];
-          p.v[j] = tl.v_half[j] + 0.5 * taken * p.a[j];
-          p.u[j] = tl.u_half[j] + 0.5 * taken * p.dudt[j];
-          bin[j] = static_cast<std::uint8_t>(
-              aligned_bin(std::max(int(bin[j]), int(bin[i]) - options_.bin_limit), next));
+          const Tick step = ticks_per_step(allowed);
+          const Tick end = (next / step + 1) * step;
+          if (end >= tl.end[j]) continue;
+          tl.end[j] = end;
+          tl.woken[j] = next;
+          if (ending_[j] == 0) ++report.woken;
           ending_[j] = 2;
-          ++report.woken;
         }
       }
     }
-    for (std::size_t i = 0; i < n_real_; ++i) {
-      if (!ending_[i]) continue;
-      const double own = step_of(bin[i], tl.dt_max);
-      tl.begin[i] = next;
-      tl.a_begin[i] = p.a[i];
-      tl.dudt_begin[i] = p.dudt[i];
-      tl.v_half[i] = p.v[i] + 0.5 * own * p.a[i];  // opening half-kick of the next step
-      tl.u_half[i] = p.u[i] + 0.5 * own * p.dudt[i];
+    if (!paired) {  // every pair on its particles' own steps, until a revision says otherwise
+      force_work_.own_step_a.resize(n_real_);
+      force_work_.own_step_dudt.resize(n_real_);
+      for (std::size_t i = 0; i < n_real_; ++i) {
+        if (ending_[i] != 1) continue;
+        force_work_.own_step_a[i] = p.a[i];
+        force_work_.own_step_dudt[i] = p.dudt[i];
+      }
     }
+    revise_kicks();
+    // The rates that predict a particle in mid-step: those of the pairs kicked on its own step.
+    for (std::size_t i = 0; i < n_real_; ++i) {
+      if (ending_[i] != 1) continue;
+      tl.a_begin[i] = force_work_.own_step_a[i];
+      tl.dudt_begin[i] = force_work_.own_step_dudt[i];
+      tl.a_other[i] = p.a[i] - tl.a_begin[i];
+      tl.dudt_other[i] = p.dudt[i] - tl.dudt_begin[i];
+      tl.last_kick[i] = next;
+    }
+    // The pairs kicked now were opened, or revised, with the step each evaluated one takes.
+    for (std::size_t i = 0; i < n_real_; ++i)
+      if (ending_[i] == 1) tl.assumed[i] = tl.end[i];
   }
-  for (std::size_t i = 0; i < n_real_; ++i) report.active += ending_[i] != 0;
+  for (std::size_t i = 0; i < n_real_; ++i) report.active += ending_[i] == 1;
+  if (blocks_.box().bounded())
+    ledger_.add_impulse((last ? total_momentum(p, n_real_) : drift_momentum()) - drift_before);
   tl.tick = next;
   if (last) tl.open = false;
   state_.time = eval_time_;
@@ -230,6 +360,15 @@ template void Simulation<3>::restore_signal_velocities(std::vector<double>);
 template void Simulation<1>::limit_bins(Tick, const NeighbourList&);
 template void Simulation<2>::limit_bins(Tick, const NeighbourList&);
 template void Simulation<3>::limit_bins(Tick, const NeighbourList&);
+template Vec<1> Simulation<1>::drift_momentum() const;
+template Vec<2> Simulation<2>::drift_momentum() const;
+template Vec<3> Simulation<3>::drift_momentum() const;
+template void Simulation<1>::revise_kicks();
+template void Simulation<2>::revise_kicks();
+template void Simulation<3>::revise_kicks();
+template void Simulation<1>::prepare_pair_kicks();
+template void Simulation<2>::prepare_pair_kicks();
+template void Simulation<3>::prepare_pair_kicks();
 template void Simulation<1>::open_timeline(double);
 template void Simulation<2>::open_timeline(double);
 template void Simulation<3>::open_timeline(double);

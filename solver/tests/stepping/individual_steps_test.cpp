@@ -1,10 +1,13 @@
 // Individual time steps: the integer timeline's bins, the limiter and wake-up rules, and whole
 // runs: one bin for everyone is the global run bit for bit; a Sedov blast on many bins keeps the
-// energy of the global run and does less work; without the wake-up it does not keep it.
+// energy of the global run and its momentum to round-off, and does less work; without the
+// wake-up it does not last.
 
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -112,32 +115,34 @@ TEST(IndividualSteps, OneBinForEveryoneIsTheGlobalRunBitForBit) {
   same(a.particles.alpha, b.particles.alpha, "alpha");
 }
 
-// The blast on its own bins: energy as well kept as by the global run, far fewer updates. With
-// the wake-up off the shock runs into gas asleep on long steps and the energy is lost.
-TEST(IndividualSteps, ASedovBlastKeepsItsEnergyOnlyWithTheWakeUp) {
+// The blast on its own bins: energy as well kept as by the global run, momentum to round-off
+// (every pair is kicked on both sides alike: docs/individual-time-steps.md), far fewer updates.
+// With the wake-up off the shock runs into gas asleep on long steps, whose own step is then far
+// too long for it: its energy turns negative and the run stops.
+TEST(IndividualSteps, ASedovBlastKeepsItsEnergyAndMomentumAndLastsOnlyWithTheWakeUp) {
   SimulationOptions global;
   SimulationOptions individual;
   individual.individual_steps = true;
   SimulationOptions asleep = individual;
   asleep.wake_up = false;
-  const double t = 0.04;
-  const Outcome g = run_sedov(32, t, global);
-  const Outcome i = run_sedov(32, t, individual);
-  const Outcome s = run_sedov(32, t, asleep);
-  std::printf("updates: global %zu, individual %zu (woken %zu), asleep %zu\n", g.updates, i.updates,
-              i.woken, s.updates);
-  std::printf("energy: global %.3e, individual %.3e, asleep %.3e\n", g.energy_error, i.energy_error,
-              s.energy_error);
-  std::printf("energy at the end: global %.3e, individual %.3e, asleep %.3e\n", g.end_energy_error,
-              i.end_energy_error, s.end_energy_error);
+  const double t = 0.1;
+  const Outcome g = run_sedov(48, t, global);
+  const Outcome i = run_sedov(48, t, individual);
+  std::printf("updates: global %zu, individual %zu (woken %zu)\n", g.updates, i.updates, i.woken);
+  std::printf("energy: global %.3e, individual %.3e\n", g.energy_error, i.energy_error);
   std::printf("momentum: global %.3e, individual %.3e\n", g.momentum_error, i.momentum_error);
   EXPECT_LT(double(i.updates), 0.5 * double(g.updates));
   EXPECT_GT(i.woken, 0u);
-  // The balances are checked at the sync points, where every step has ended (simulation.hpp):
-  // the energy bound of the global run (1e-3) holds with the wake-up and fails without it.
+  // The balances are checked at the sync points, where every step has ended (simulation.hpp).
   EXPECT_GE(std::abs(i.energy_error), std::abs(i.end_energy_error));
   EXPECT_LT(std::abs(i.energy_error), 1e-3);
-  EXPECT_GT(std::abs(s.end_energy_error), 1e-3);
+  EXPECT_LT(i.momentum_error, 1e-15);
+  try {
+    run_sedov(48, t, asleep);
+    ADD_FAILURE() << "the blast ran into sleeping gas without harm";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("u = -"), std::string::npos) << e.what();
+  }
 }
 
 // A restart from a snapshot at a sync point repeats the run bit for bit: the snapshot carries the

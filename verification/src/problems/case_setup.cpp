@@ -72,6 +72,7 @@ void read_scheme_settings(ParameterSet& p, const std::string& variant, CaseSetti
   s.options.individual_steps =
       p.choice("Run", "timesteps", {"global", "individual"}, "global") == "individual";
   s.options.bin_limit = static_cast<int>(p.integer("Run", "bin_limit", Range::closed(0.0, 8.0), 2));
+  s.options.wake_up = p.flag("Run", "wake_up", true);
   if (s.options.individual_steps && s.options.integrator != solver::Integrator::leapfrog_kdk)
     throw ParameterError("Run:timesteps: individual needs Scheme:integrator leapfrog_kdk, not "
                          + std::string(solver::to_string(s.options.integrator)));

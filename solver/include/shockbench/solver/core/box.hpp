@@ -15,6 +15,12 @@ struct Box {
   std::array<bool, Dim> periodic{};  // false: open or walled in that direction
 
   Vec<Dim> length() const { return hi - lo; }
+  // Some direction is not periodic: the box has faces that can exchange momentum.
+  bool bounded() const {
+    for (int k = 0; k < Dim; ++k)
+      if (!periodic[k]) return true;
+    return false;
+  }
 
   // Separation a - b under the minimum-image convention in periodic directions. Valid when the
   // periodic length exceeds twice the interaction radius (checked where the box is set up).

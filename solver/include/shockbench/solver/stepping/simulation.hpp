@@ -187,6 +187,14 @@ class Simulation {
   // their neighbours in `list`.
   void limit_bins(Tick now, const NeighbourList& list);
   StepReport individual_step(double t_stop);
+  // The pair clocks and the listed reals in mid-step of the evaluation at timeline_.next
+  // (ForceWorkspace::clocks), or none outside a timeline.
+  void prepare_pair_kicks();
+  // After the new bins and the wake-up: the pairs kicked now whose next interval is not the one
+  // assumed are kicked by the difference (revise_pair_kicks).
+  void revise_kicks();
+  // Sum of m times the velocity each real drifts with (Timeline::v_half).
+  Vec<Dim> drift_momentum() const;
   void evaluate(double dt_since_previous, StepReport& report);
   void rebuild(StepReport& report);
   void make_boundary_blocks(StepReport& report);
@@ -209,11 +217,13 @@ class Simulation {
   ConservationLedger<Dim> ledger_;
   IntegratorScratch<Dim> scratch_;
   Timeline<Dim> timeline_;
-  std::vector<std::uint8_t> ending_;   // per real: 1 its step ends now, 2 woken, 0 neither
-  std::vector<std::uint32_t> active_;  // the reals the evaluation updates (individual steps)
-  std::vector<double> dt_each_;        // and each one's time since its previous evaluation
-  std::vector<std::uint32_t> asleep_;  // the reals in mid-step (individual steps)
-  NeighbourList start_list_;           // the limiter's neighbours at the start of a timeline
+  std::vector<std::uint8_t> ending_;          // per real: 1 its step ends now, 2 woken, 0 neither
+  std::vector<std::uint32_t> active_;         // the reals the evaluation updates (individual steps)
+  std::vector<double> dt_each_;               // and each one's time since its previous evaluation
+  std::vector<std::uint32_t> asleep_;         // the reals in mid-step (individual steps)
+  std::vector<std::uint8_t> listed_;          // per real: in mid-step beside one evaluated now
+  std::vector<std::uint32_t> revision_rows_;  // the reals revise_kicks sums over
+  NeighbourList start_list_;                  // the limiter's neighbours at the start of a timeline
   DensityWorkspace<Dim> density_work_;
   ForceWorkspace<Dim> force_work_;
   std::optional<DomainDecomposition<Dim>> domain_;
