@@ -467,8 +467,8 @@
   absolute: true
   max: 0.02
   reason: "individual time steps with the limiter and the wake-up: the blast front within 2% of the exact radius, as with global steps"
-  measured: 0.00326
-  commit: aec2cf5
+  measured: 0.00311333
+  commit: c313d94
 
 - id: sedov-3d-energy-32-individual
   case: sedov
@@ -479,8 +479,8 @@
   metric: energy
   max: 1.0e-3
   reason: "individual time steps, neighbours at most a factor 2 apart (Phantom's limiter): the global run's bound, checked where every step has ended"
-  measured: 0.0001245
-  commit: aec2cf5
+  measured: 0.000493136
+  commit: c313d94
 
 - id: sedov-3d-momentum-32-individual
   case: sedov
@@ -491,8 +491,8 @@
   metric: momentum
   max: 1.0e-12
   reason: "periodic box, individual time steps: every pair kicked by equal and opposite impulses whatever the two bins (pair kicks), so round-off"
-  measured: 0
-  commit: aec2cf5
+  measured: 1.42634e-18
+  commit: c313d94
 
 - id: sedov-2d-energy-128-individual
   case: sedov
@@ -503,8 +503,8 @@
   metric: energy
   max: 1.0e-3
   reason: "individual time steps (default limiter): the global run's bound, checked where every step has ended"
-  measured: 0
-  commit: aec2cf5
+  measured: 0.000218513
+  commit: c313d94
 
 - id: sedov-2d-momentum-128-individual
   case: sedov
@@ -515,8 +515,8 @@
   metric: momentum
   max: 1.0e-12
   reason: "periodic box, individual time steps: every pair kicked by equal and opposite impulses whatever the two bins (pair kicks), so round-off"
-  measured: 0
-  commit: aec2cf5
+  measured: 7.14168e-18
+  commit: c313d94
 
 - id: sedov-2d-shock-radius-128-individual
   case: sedov
@@ -528,8 +528,8 @@
   absolute: true
   max: 0.02
   reason: "individual time steps (default limiter): the blast front within 2% of the exact radius, as with global steps"
-  measured: 0.01467
-  commit: aec2cf5
+  measured: 0.0148123
+  commit: c313d94
 
 - id: noh-2d-post-shock-density-100-individual
   case: noh
@@ -541,8 +541,8 @@
   absolute: true
   max: 0.05
   reason: "individual time steps (default limiter): mean density between 3h and the shock within 5% of 16 (Noh 1987), as with global steps"
-  measured: 0.03951
-  commit: aec2cf5
+  measured: 0.0406042
+  commit: c313d94
 
 - id: noh-2d-post-shock-density-100
   case: noh
