@@ -133,7 +133,7 @@ void Simulation<Dim>::prepare_pair_kicks() {
   for (std::size_t i = 0; i < n_real_; ++i) force_work_.marked[i] = force_work_.clocks[i].evaluated;
   // The reals in mid-step with a neighbour evaluated now: they take that pair's kicks.
   const NeighbourList& list = lists_.list();
-  std::vector<std::uint8_t>& listed = listed_;
+  std::vector<std::uint8_t>& listed = row_flags_;
   listed.assign(n_real_, 0);
   for (const std::uint32_t i : active_) {
     for (const std::uint32_t j : list.of(i))
@@ -149,7 +149,7 @@ void Simulation<Dim>::revise_kicks() {
   // or a wake-up made it another, they are kicked again by the difference, with the same rates.
   Timeline<Dim>& tl = timeline_;
   std::vector<PairClock>& clocks = force_work_.clocks;
-  std::vector<std::uint8_t>& revised = listed_;
+  std::vector<std::uint8_t>& revised = row_flags_;
   revised.assign(n_real_, 0);
   bool any = false;
   for (std::size_t i = 0; i < n_real_; ++i) {
@@ -238,7 +238,8 @@ StepReport Simulation<Dim>::individual_step(double t_stop) {
   advance_alpha(p, n_real_, dt, scheme_);
   eval_time_ = last ? t_stop : state_.time + dt;  // the clock of a global step, for the same bits
   evaluate(dt, report);  // may sort the reals: the timeline's columns follow
-  const Vec<Dim> drift_before = drift_momentum();
+  const bool walled = blocks_.box().bounded();
+  const Vec<Dim> drift_before = walled ? drift_momentum() : Vec<Dim>::Zero();
 
   // Close the steps that end now: their own pairs' kicks, the half assumed at their beginning
   // corrected to the step taken, and the other pairs' kicks (pair_kicks.hpp). The reals in
@@ -272,7 +273,6 @@ StepReport Simulation<Dim>::individual_step(double t_stop) {
   if (!last) {
     for (std::size_t i = 0; i < n_real_; ++i) {
       if (!ending_[i]) continue;
-      tl.assumed[i] = tl.assumed_next(i);  // on the bin it had, as the pass assumed
       const double dt_own = std::min(own_step(p, i, force_work_.v_sig[i], scheme_), tl.dt_max);
       bin[i] = static_cast<std::uint8_t>(aligned_bin(bin_for(dt_own, tl.dt_max), next));
     }
@@ -282,8 +282,9 @@ StepReport Simulation<Dim>::individual_step(double t_stop) {
       tl.begin[i] = next;
       tl.planned[i] = tl.end[i] = next + ticks_per_step(bin[i]);
       tl.woken[i] = Timeline<Dim>::kNever;
-      const double opening = 0.5 * double(tl.assumed[i] - next) * tt;
-      tl.v_half[i] = p.v[i] + opening * p.a[i];  // opening half-kick of the next step
+      // The opening half-kick of the next step, with the step the pass assumed (on the old bin).
+      const double opening = 0.5 * force_work_.clocks[i].next;
+      tl.v_half[i] = p.v[i] + opening * p.a[i];
       tl.u_half[i] = p.u[i] + opening * p.dudt[i];
       if (paired) {
         tl.v_half[i] += force_work_.open_v[i];
@@ -321,6 +322,7 @@ StepReport Simulation<Dim>::individual_step(double t_stop) {
     }
     revise_kicks();
     // The rates that predict a particle in mid-step: those of the pairs kicked on its own step.
+    // The pairs kicked now were opened, or revised, with the step each evaluated one takes.
     for (std::size_t i = 0; i < n_real_; ++i) {
       if (ending_[i] != 1) continue;
       tl.a_begin[i] = force_work_.own_step_a[i];
@@ -328,13 +330,11 @@ StepReport Simulation<Dim>::individual_step(double t_stop) {
       tl.a_other[i] = p.a[i] - tl.a_begin[i];
       tl.dudt_other[i] = p.dudt[i] - tl.dudt_begin[i];
       tl.last_kick[i] = next;
+      tl.assumed[i] = tl.end[i];
     }
-    // The pairs kicked now were opened, or revised, with the step each evaluated one takes.
-    for (std::size_t i = 0; i < n_real_; ++i)
-      if (ending_[i] == 1) tl.assumed[i] = tl.end[i];
   }
   for (std::size_t i = 0; i < n_real_; ++i) report.active += ending_[i] == 1;
-  if (blocks_.box().bounded())
+  if (walled)
     ledger_.add_impulse((last ? total_momentum(p, n_real_) : drift_momentum()) - drift_before);
   tl.tick = next;
   if (last) tl.open = false;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "support/restart_point.hpp"
 #include <gtest/gtest.h>
 
 #include <shockbench/solver/io/restart.hpp>
@@ -156,13 +157,7 @@ TEST(IndividualSteps, ARestartAtASyncPointRepeatsTheRunBitForBit) {
   SimulationOptions options;
   options.individual_steps = true;
   Simulation<2> straight(ic.particles, ic.boundary, blast_scheme(), options);
-  straight.run_until(t1);
-  SnapshotMetadata<2> meta;
-  meta.box = ic.boundary.box;
-  record_run_state(straight, meta);
-  write_snapshot<2>(path, straight.particles(), straight.n_real(), meta);
-  straight.sync_point();
-  straight.run_until(t2);
+  run_past_a_restart_point(straight, ic.boundary.box, path, t1, t2);
 
   const Snapshot<2> snap = read_snapshot<2>(path);
   RestartState<2> restart = restart_state(snap.metadata);

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "support/restart_point.hpp"
 #include <gtest/gtest.h>
 
 #include <shockbench/solver/io/restart.hpp>
@@ -91,13 +92,7 @@ TEST(Simulation, RestartFromASnapshotRepeatsTheRunBitForBit) {
   auto ic = small_sod<2>(60);
   const Scheme scheme = standard_scheme(1.4);
   Simulation<2> straight(ic.particles, ic.boundary, scheme);
-  straight.run_until(t1);
-  SnapshotMetadata<2> meta;
-  meta.box = ic.boundary.box;
-  record_run_state(straight, meta);
-  write_snapshot<2>(path, straight.particles(), straight.n_real(), meta);
-  straight.sync_point();
-  straight.run_until(t2);
+  run_past_a_restart_point(straight, ic.boundary.box, path, t1, t2);
 
   const Snapshot<2> snap = read_snapshot<2>(path);
   const RestartState<2> restart = restart_state(snap.metadata);

@@ -221,7 +221,7 @@ class Simulation {
   std::vector<std::uint32_t> active_;         // the reals the evaluation updates (individual steps)
   std::vector<double> dt_each_;               // and each one's time since its previous evaluation
   std::vector<std::uint32_t> asleep_;         // the reals in mid-step (individual steps)
-  std::vector<std::uint8_t> listed_;          // per real: in mid-step beside one evaluated now
+  std::vector<std::uint8_t> row_flags_;       // per real: scratch of the pair kicks' row lists
   std::vector<std::uint32_t> revision_rows_;  // the reals revise_kicks sums over
   NeighbourList start_list_;                  // the limiter's neighbours at the start of a timeline
   DensityWorkspace<Dim> density_work_;

@@ -45,7 +45,6 @@ struct Timeline {
   static constexpr Tick kNever = std::numeric_limits<Tick>::max();
 
   double tick_time() const { return dt_max / double(ticks_per_step(0)); }
-  Tick end_of(std::size_t i) const { return end[i]; }
   // The end a particle evaluated at `next` is assumed to take for its next step: the length of
   // its step so far (its bin), or none at the end of the timeline.
   Tick assumed_next(std::size_t i) const {
@@ -82,7 +81,7 @@ struct Timeline {
     ending.clear();
     since_begin.assign(n, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
-      if (end_of(i) != next) continue;
+      if (end[i] != next) continue;
       ending.push_back(static_cast<std::uint32_t>(i));
       since_begin[i] = double(next - begin[i]) * tick_time();
     }
