@@ -64,13 +64,15 @@ RunOutcome RunCache::get(const CaseRequest& request) {
   const int dim = resolve_dimension(library_, request);
   const auto folder =
       base / run_folder_name(request.case_name, dim, request.variant, request.resolution);
-  if (!stamp_.empty() && std::filesystem::exists(folder / "run.json")
-      && std::filesystem::exists(folder / "stamp") && slurp(folder / "stamp") == stamp_) {
-    return read_run_folder(folder);
-  }
+  const auto current = [&] {
+    return !stamp_.empty() && std::filesystem::exists(folder / "run.json")
+           && std::filesystem::exists(folder / "stamp") && slurp(folder / "stamp") == stamp_;
+  };
+  if (current()) return read_run_folder(folder);
   // Run in a folder of this process's own, then rename it into place: gates run side by side
   // (ctest -j) and may need the same run; a directory rename is atomic, so a reader sees either
-  // no run or a complete one, and the second finisher simply uses the first one's.
+  // no run or a complete one, and the second finisher simply uses the first one's. Only a stale
+  // folder is removed: removing a current one could empty it under a reader.
   RunOptions options;
   options.out_root = base / (".tmp." + std::to_string(::getpid()));
   options.quiet = true;
@@ -78,8 +80,10 @@ RunOutcome RunCache::get(const CaseRequest& request) {
   RunOutcome outcome = run_case(library_, request, options);
   if (!stamp_.empty()) solver::write_file_atomically(outcome.folder / "stamp", stamp_);
   std::error_code ec;
-  std::filesystem::remove_all(folder, ec);
-  std::filesystem::rename(outcome.folder, folder, ec);
+  if (!current()) {
+    std::filesystem::remove_all(folder, ec);
+    std::filesystem::rename(outcome.folder, folder, ec);
+  }
   std::filesystem::remove_all(options.out_root, ec);
   if (std::filesystem::exists(folder / "run.json")) return read_run_folder(folder);
   return outcome;
